@@ -1,0 +1,110 @@
+// Post-training (issue #7): adapts the pretrained network to one person's handwriting from a few
+// of their lines, on the CPU, in minutes. The result is a style file that the rnn engine loads
+// with `--style NAME`: the adapted parameters (only the part of the network that was trained),
+// one of the person's lines for priming, and the fingerprint of the base network it was adapted
+// from (a style of another base network is refused). libtorch stays behind this header.
+//
+// What keeps a dozen lines from destroying what the network learnt on 12 000 (docs/training.md):
+// only the upper part of the network trains by default (the last LSTM layer and the mixture
+// output; the first layer and the attention window, which align the pen with the text and so
+// carry the legibility, stay frozen), a low learning rate, few steps, light augmentation (slant,
+// scale and speed jitter of the samples, new each step), and early stopping on held-out lines
+// that never train: the file keeps the parameters with the best held-out loss, which may be the
+// pretrained ones.
+#pragma once
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ink/ink.h"
+#include "synth/rnn/layout.h"
+
+namespace synth::rnn {
+
+// One line of the person's handwriting: ink in any unit (it is normalised to its own x-height),
+// x right, y down, strokes in writing order; `text` is what it says (ink.text is ignored).
+struct StyleSample {
+  std::string text;
+  ink::Ink ink;
+  std::string label;  // names the sample in error messages (a file name, a database id)
+};
+
+// A sample that cannot train: no text, empty ink, too few points for its text, characters the
+// network does not know, too long. The message names the sample and says what is wrong.
+struct SampleError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+// Which parameters post-training changes (docs/training.md compares them).
+enum class Trainable {
+  output,  // the mixture-density output layer only
+  top,     // the last LSTM layer and the output layer (default)
+  all,     // every parameter
+};
+Trainable parse_trainable(const std::string& name);  // "output", "top", "all"; invalid_argument
+std::string trainable_name(Trainable t);
+
+struct AdaptOptions {
+  std::string model_path;  // the base network; "" = the shipped model (default_model_path())
+  std::string style;       // the style's name: letters, digits, '-', '_' (used for the file name)
+  std::string output;      // the style file; "" = style_file_path(style)
+  int steps = 150;         // at most this many updates
+  double learning_rate = 3e-4;
+  double clip_norm = 3.0;
+  Trainable trainable = Trainable::top;
+  size_t heldout = 1;        // lines held out for early stopping (never trained on); 0 = none
+  int validate_every = 5;    // steps between held-out evaluations
+  int patience = 6;          // stop after this many evaluations without a better held-out loss
+  bool augment = true;       // slant/scale/speed jitter, drawn anew each step
+  double max_seconds = 540;  // stop (keeping the best) when the wall clock passes this
+  uint64_t seed = 1;         // the held-out choice, the augmentation and the batch order
+  int threads = 2;           // libtorch threads
+};
+
+struct AdaptProgress {
+  int step = 0, total = 0;
+  double train_loss = 0;    // nats per point of this step's batch (augmented)
+  double heldout_loss = 0;  // nats per point of the held-out lines, when evaluated
+  bool evaluated = false;   // heldout_loss was computed at this step
+  double best_heldout = 0;  // the best so far (step 0 = the pretrained network)
+  int best_step = 0;
+  double seconds = 0;
+};
+
+struct AdaptResult {
+  std::string path;            // the style file written ("" if nothing was written)
+  bool saved = false;          // false only when cancelled before anything better than the base
+  bool cancelled = false;      // stopped through `cancel`
+  bool stopped_early = false;  // by patience or the time budget
+  int steps = 0, best_step = 0;
+  double train_before = 0, train_after = 0;      // nats/point on the training lines (no jitter)
+  double heldout_before = 0, heldout_after = 0;  // nats/point on the held-out lines (best step)
+  size_t train_lines = 0, heldout_lines = 0;
+  std::string priming_text;  // the sample kept for priming
+  double seconds = 0;
+};
+
+// Checks one sample against the network's alphabet; throws SampleError.
+void check_sample(const StyleSample& sample, const ModelInfo& info);
+
+// Post-trains the base network on `samples` and writes the style file (atomically: a killed or
+// cancelled run never leaves half a file). `progress` (may be empty) is called after every step.
+// When `cancel` becomes true the run stops at the next step and saves the best parameters so far
+// if they beat the pretrained network on the held-out lines, otherwise writes nothing.
+// Throws SampleError for a bad sample (before any training), ModelError for the base network,
+// std::invalid_argument for bad options (fewer than heldout + 1 samples, a bad style name).
+AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSample>& samples,
+                        const std::function<void(const AdaptProgress&)>& progress = {},
+                        const std::atomic<bool>* cancel = nullptr);
+
+// Where a style lives: styles_dir()/<name>.psstyle (data_dir()/models/styles). `--style NAME`
+// finds it there; `penscript write/synth --engine rnn --style NAME` then writes with the adapted
+// network, primed with the style's line.
+std::string style_file_path(const std::string& name);
+// Throws std::invalid_argument unless `name` is 1-64 letters, digits, '-' or '_'.
+void check_style_name(const std::string& name);
+
+}  // namespace synth::rnn
