@@ -19,9 +19,20 @@ struct Message {
   std::string code;   // ERR/ALARM code
   std::string text;   // ERR/ALARM text; the version on READY
   std::string line;   // the whole line, for messages
+  long resend = -1;   // RESEND: on ERR 13/14 (and 1/2 of a numbered line): the line wanted next
+  // The line is exactly what the firmware prints for this message (same fields, same order, the
+  // error's own text): replies carry no checksum, so a reply damaged on the way must not be read
+  // as another one. Only READY, OK, DONE, STATUS, ERR and ALARM lines can be exact.
+  bool exact = false;
 };
 
 Message parse_message(const std::string& line);
+// The firmware's text for an ERR code ("" for a code it does not have), as docs/protocol.md.
+const char* error_text(long code);
+
+// The integrity layer: "N<number> <command>*<checksum>\n", the checksum the XOR of every byte
+// before '*', in decimal. `command` has no line end.
+std::string numbered_line(long number, const std::string& command);
 
 std::string move_line(const machine::Move& move);  // "MOVE X:1 Y:2 Z:3\n"
 std::string lift_line(int32_t z_up_steps);         // "MOVE Z:<up>\n"

@@ -14,6 +14,14 @@ std::string trimmed(std::string s) {
 
 constexpr size_t kMaxLineBytes = 64 * 1024;  // a line longer than this is noise, not the protocol
 
+// "move 41 of 230 (stroke 3)", or "none (all 230 were done)": where a stopped job stands.
+std::string first_undone_text(const machine::Job& job, size_t index) {
+  const size_t total = job.moves.size();
+  if (index >= total) return "none (all " + std::to_string(total) + " moves were done)";
+  return "move " + std::to_string(index + 1) + " of " + std::to_string(total) + " (stroke " +
+         std::to_string(job.moves[index].stroke) + ")";
+}
+
 }  // namespace
 
 Streamer::Streamer(Transport& transport, StreamOptions options)
@@ -189,140 +197,156 @@ StreamResult Streamer::run(const machine::Job& job, const ProgressFn& progress,
     stop_deadline = link_.now_s() + options_.stop_timeout_s;
   };
 
-  if (options_.home) {
-    send("HOME\n", Sent::kHome, -1);
-    ++unacked;
-  }
-  while (phase != Phase::kFinished) {
-    if (phase == Phase::kStreaming && cancel && cancel->load()) {
-      begin_stop(StreamResult::Outcome::kCancelled, "stopped by the user");
+  try {
+    if (options_.home) {
+      send("HOME\n", Sent::kHome, -1);
+      ++unacked;
     }
-    if (phase == Phase::kStreaming && pause_wanted_.load() != paused_sent) {
-      paused_sent = !paused_sent;
-      send(paused_sent ? "PAUSE\n" : "RESUME\n", Sent::kImmediate, -1);
-    }
-    if (phase == Phase::kStreaming) {
-      bool sent_any = false;
-      while (next < job.moves.size() && static_cast<long>(unacked) < free) {
-        send(move_line(job.moves[next]), Sent::kMove, static_cast<long>(next));
-        ++next;
-        ++unacked;
-        sent_any = true;
-        result.max_in_flight = std::max(result.max_in_flight, unacked + accepted.size());
+    while (phase != Phase::kFinished) {
+      if (phase == Phase::kStreaming && cancel && cancel->load()) {
+        begin_stop(StreamResult::Outcome::kCancelled, "stopped by the user");
       }
-      p.sent = next;
-      if (sent_any) report();
-      if (next == job.moves.size() && pending_.empty() && accepted.empty()) break;
-    }
-    std::string line;
-    if (!next_line(0.25, line)) {
-      const double now = link_.now_s();
-      if (phase == Phase::kStreaming && probe_sent < 0 &&
-          now - last_heard > options_.quiet_probe_s) {
-        send("STATUS\n", Sent::kImmediate, -1);
-        probe_sent = now;
-      } else if (probe_sent >= 0 && now - probe_sent > options_.reply_timeout_s) {
-        throw LinkError("the machine stopped answering (no reply to STATUS for " +
-                        std::to_string(static_cast<int>(options_.reply_timeout_s)) + " s) after " +
-                        std::to_string(p.done) + " of " + std::to_string(p.total) + " moves");
+      if (phase == Phase::kStreaming && pause_wanted_.load() != paused_sent) {
+        paused_sent = !paused_sent;
+        send(paused_sent ? "PAUSE\n" : "RESUME\n", Sent::kImmediate, -1);
       }
-      if (phase != Phase::kStreaming && now > stop_deadline) {
-        throw LinkError("the machine did not confirm stopping and lifting the pen");
+      if (phase == Phase::kStreaming) {
+        bool sent_any = false;
+        while (next < job.moves.size() && static_cast<long>(unacked) < free) {
+          send(move_line(job.moves[next]), Sent::kMove, static_cast<long>(next));
+          if (options_.on_move) options_.on_move(static_cast<long>(next), MoveEvent::kSent);
+          ++next;
+          ++unacked;
+          sent_any = true;
+          result.max_in_flight = std::max(result.max_in_flight, unacked + accepted.size());
+        }
+        p.sent = next;
+        if (sent_any) report();
+        if (next == job.moves.size() && pending_.empty() && accepted.empty()) break;
       }
-      continue;
-    }
-    last_heard = link_.now_s();
-    probe_sent = -1;  // anything heard means it is alive
-    const Message m = parse_message(line);
-    switch (m.kind) {
-      case Message::Kind::kOk: {
-        if (pending_.empty()) break;  // not ours
-        const Pending pd = pending_.front();
-        pending_.pop_front();
-        if (m.free >= 0) free = m.free;
-        if (pd.what == Sent::kMove || pd.what == Sent::kHome) {
-          --unacked;
-          accepted.push_back({m.id, pd.move, pd.what});
-        } else if (pd.what == Sent::kStop) {
-          accepted.clear();  // the firmware discarded its queue
-          unacked = 0;
-          if (options_.home && !homed) {
-            // Stopped while homing, which lifts the pen first: this job never lowered it, and
-            // the firmware takes no MOVE until it is homed again.
-            result.message += " (during homing: the pen was never lowered; HOME again first)";
+      std::string line;
+      if (!next_line(0.25, line)) {
+        const double now = link_.now_s();
+        if (phase == Phase::kStreaming && probe_sent < 0 &&
+            now - last_heard > options_.quiet_probe_s) {
+          send("STATUS\n", Sent::kImmediate, -1);
+          probe_sent = now;
+        } else if (probe_sent >= 0 && now - probe_sent > options_.reply_timeout_s) {
+          throw LinkError("the machine stopped answering (no reply to STATUS for " +
+                          std::to_string(static_cast<int>(options_.reply_timeout_s)) +
+                          " s) after " + std::to_string(p.done) + " of " + std::to_string(p.total) +
+                          " moves");
+        }
+        if (phase != Phase::kStreaming && now > stop_deadline) {
+          throw LinkError("the machine did not confirm stopping and lifting the pen");
+        }
+        continue;
+      }
+      last_heard = link_.now_s();
+      probe_sent = -1;  // anything heard means it is alive
+      const Message m = parse_message(line);
+      switch (m.kind) {
+        case Message::Kind::kOk: {
+          if (pending_.empty()) break;  // not ours
+          const Pending pd = pending_.front();
+          pending_.pop_front();
+          if (m.free >= 0) free = m.free;
+          if (pd.what == Sent::kMove || pd.what == Sent::kHome) {
+            --unacked;
+            accepted.push_back({m.id, pd.move, pd.what});
+            if (pd.what == Sent::kMove && options_.on_move)
+              options_.on_move(pd.move, MoveEvent::kAccepted);
+          } else if (pd.what == Sent::kStop) {
+            accepted.clear();  // the firmware discarded its queue
+            unacked = 0;
+            if (options_.home && !homed) {
+              // Stopped while homing, which lifts the pen first: this job never lowered it, and
+              // the firmware takes no MOVE until it is homed again.
+              result.message += " (during homing: the pen was never lowered; HOME again first)";
+              phase = Phase::kFinished;
+              break;
+            }
+            send(lift_line(options_.pen_up_z), Sent::kLift, -1);
+            phase = Phase::kLifting;
+          } else if (pd.what == Sent::kLift) {
+            lift_id = m.id;
+          }
+          break;
+        }
+        case Message::Kind::kDone: {
+          if (m.free >= 0) free = m.free;
+          if (phase == Phase::kLifting && lift_id >= 0 && m.id >= lift_id) {
+            result.pen_lifted = true;
             phase = Phase::kFinished;
             break;
           }
-          send(lift_line(options_.pen_up_z), Sent::kLift, -1);
-          phase = Phase::kLifting;
-        } else if (pd.what == Sent::kLift) {
-          lift_id = m.id;
-        }
-        break;
-      }
-      case Message::Kind::kDone: {
-        if (m.free >= 0) free = m.free;
-        if (phase == Phase::kLifting && lift_id >= 0 && m.id >= lift_id) {
-          result.pen_lifted = true;
-          phase = Phase::kFinished;
+          while (!accepted.empty() && accepted.front().id <= m.id) {
+            const Accepted a = accepted.front();
+            accepted.pop_front();
+            if (a.what == Sent::kHome) homed = true;
+            if (a.move < 0) continue;
+            ++p.done;
+            p.first_undone = static_cast<size_t>(a.move) + 1;
+            if (options_.on_move) options_.on_move(a.move, MoveEvent::kDone);
+            const machine::Move& mv = job.moves[static_cast<size_t>(a.move)];
+            if (mv.kind == machine::MoveKind::kDraw)
+              p.drawn_mm += lengths[static_cast<size_t>(a.move)];
+            p.stroke = mv.stroke;
+            if (have_times) done_est += options_.move_time_s[static_cast<size_t>(a.move)];
+          }
+          // The firmware's queue is empty, yet the job has moves it has not been given: a stall.
+          if (phase == Phase::kStreaming && accepted.empty() &&
+              (next < job.moves.size() || unacked > 0)) {
+            ++p.underruns;
+          }
+          report();
           break;
         }
-        while (!accepted.empty() && accepted.front().id <= m.id) {
-          const Accepted a = accepted.front();
-          accepted.pop_front();
-          if (a.what == Sent::kHome) homed = true;
-          if (a.move < 0) continue;
-          ++p.done;
-          const machine::Move& mv = job.moves[static_cast<size_t>(a.move)];
-          if (mv.kind == machine::MoveKind::kDraw)
-            p.drawn_mm += lengths[static_cast<size_t>(a.move)];
-          p.stroke = mv.stroke;
-          if (have_times) done_est += options_.move_time_s[static_cast<size_t>(a.move)];
+        case Message::Kind::kErr: {
+          Pending pd{Sent::kImmediate, -1, ""};
+          if (!pending_.empty()) {
+            pd = pending_.front();
+            pending_.pop_front();
+          }
+          if (pd.what == Sent::kMove || pd.what == Sent::kHome) --unacked;
+          std::ostringstream why;
+          why << "the machine refused '" << trimmed(pd.line) << "': " << line;
+          if (pd.what == Sent::kMove) {
+            why << " (move " << pd.move + 1 << " of " << p.total << ", stroke "
+                << job.moves[static_cast<size_t>(pd.move)].stroke << ")";
+          }
+          if (phase == Phase::kStreaming) {
+            begin_stop(StreamResult::Outcome::kRefused, why.str());
+          } else if (pd.what == Sent::kStop || pd.what == Sent::kLift) {
+            result.message += "; and stopping failed: " + why.str();
+            phase = Phase::kFinished;
+          }
+          break;
         }
-        // The firmware's queue is empty, yet the job has moves it has not been given: a stall.
-        if (phase == Phase::kStreaming && accepted.empty() &&
-            (next < job.moves.size() || unacked > 0)) {
-          ++p.underruns;
-        }
-        report();
-        break;
-      }
-      case Message::Kind::kErr: {
-        Pending pd{Sent::kImmediate, -1, ""};
-        if (!pending_.empty()) {
-          pd = pending_.front();
-          pending_.pop_front();
-        }
-        if (pd.what == Sent::kMove || pd.what == Sent::kHome) --unacked;
-        std::ostringstream why;
-        why << "the machine refused '" << trimmed(pd.line) << "': " << line;
-        if (pd.what == Sent::kMove) {
-          why << " (move " << pd.move + 1 << " of " << p.total << ", stroke "
-              << job.moves[static_cast<size_t>(pd.move)].stroke << ")";
-        }
-        if (phase == Phase::kStreaming) {
-          begin_stop(StreamResult::Outcome::kRefused, why.str());
-        } else if (pd.what == Sent::kStop || pd.what == Sent::kLift) {
-          result.message += "; and stopping failed: " + why.str();
+        case Message::Kind::kAlarm:
+          result.outcome = StreamResult::Outcome::kAlarm;
+          result.message = "the machine raised an alarm: " + line +
+                           " (all motion stopped; it needs HOME before anything else)";
           phase = Phase::kFinished;
-        }
-        break;
+          break;
+        case Message::Kind::kReady:
+          // Its position is lost: any move now, even a pen lift, would go to the wrong place.
+          result.outcome = StreamResult::Outcome::kReset;
+          result.message = "the machine restarted in the middle of the job (" + line +
+                           "): its position is lost and the pen may be down; nothing more was "
+                           "sent. It needs HOME before anything else. First move not completed: " +
+                           first_undone_text(job, p.first_undone);
+          phase = Phase::kFinished;
+          break;
+        default:
+          break;  // STATUS lines and anything else carry no reply of their own
       }
-      case Message::Kind::kAlarm:
-        result.outcome = StreamResult::Outcome::kAlarm;
-        result.message = "the machine raised an alarm: " + line +
-                         " (all motion stopped; it needs HOME before anything else)";
-        phase = Phase::kFinished;
-        break;
-      case Message::Kind::kReady:
-        result.outcome = StreamResult::Outcome::kAlarm;
-        result.message = "the machine restarted in the middle of the job (" + line +
-                         "): its position is lost; the pen may be down";
-        phase = Phase::kFinished;
-        break;
-      default:
-        break;  // STATUS lines and anything else carry no reply of their own
     }
+  } catch (const LinkError& e) {
+    // The port is gone or the machine went silent: nothing can be sent, not even a pen lift.
+    result.outcome = StreamResult::Outcome::kLinkLost;
+    result.message = std::string("the link to the machine was lost: ") + e.what() +
+                     ". First move not completed: " + first_undone_text(job, p.first_undone);
   }
   report();
   pending_.clear();

@@ -15,6 +15,10 @@
 
 namespace penscript::link {
 
+// A move's life, as StreamOptions::on_move reports it: written to the port, queued by the firmware
+// (its OK), finished (its DONE). A job journal records these to know where to resume.
+enum class MoveEvent { kSent, kAccepted, kDone };
+
 struct StreamOptions {
   double banner_timeout_s =
       6.0;                       // no READY and no reply to STATUS by then: not a penscript machine
@@ -25,6 +29,10 @@ struct StreamOptions {
   bool home = true;                 // HOME before the first move
   int32_t pen_up_z = 0;             // Z target (steps) of the safe stop's pen lift
   std::vector<double> move_time_s;  // estimated time of each move (machine/job_time.h), for the ETA
+  // Called once per event per move index of the job being run, each move's events in the order
+  // kSent, kAccepted, kDone and the moves in job order (a resent line is not sent again as far as
+  // this is concerned: it reports what the machine has, not the traffic).
+  std::function<void(long move, MoveEvent event)> on_move;
 };
 
 struct Progress {
@@ -33,10 +41,16 @@ struct Progress {
   double elapsed_s = 0, remaining_s = -1;  // -1: not known yet
   size_t underruns = 0;
   int stroke = -1;  // stroke of the last finished move
+  // The index of the first move whose DONE was not seen (== total when all are done): where a
+  // resumed job starts.
+  size_t first_undone = 0;
 };
 
 struct StreamResult {
-  enum class Outcome { kDone, kCancelled, kRefused, kAlarm };
+  // kReset: the machine restarted mid-job (its READY banner came): its position is lost and
+  // nothing more was sent, not even a pen lift (it needs HOME first). kLinkLost: the port closed
+  // or the machine stopped answering. For both, progress.first_undone says where to resume.
+  enum class Outcome { kDone, kCancelled, kRefused, kAlarm, kReset, kLinkLost };
   Outcome outcome = Outcome::kDone;
   Progress progress;
   size_t max_in_flight = 0;  // most queued commands sent and not finished at once

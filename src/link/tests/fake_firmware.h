@@ -19,7 +19,10 @@ class FakeFirmware : public link::Transport {
   bool banner = true;     // print READY at start (false: a device that was already running)
   long refuse_move = -1;  // the n-th MOVE (1-based) gets ERR 7 OUT_OF_RANGE
   long limit_x = 1 << 20;
-  long alarm_after_moves = -1;  // raise ALARM when this many moves have finished
+  long alarm_after_moves = -1;   // raise ALARM when this many moves have finished
+  long reset_after_moves = -1;   // restart (queue lost, READY again) when this many have finished
+  long close_after_moves = -1;   // the port goes away when this many moves have finished
+  size_t received_at_reset = 0;  // how many lines had arrived when it restarted
 
   // What happened.
   std::vector<std::string> received;
@@ -29,6 +32,7 @@ class FakeFirmware : public link::Transport {
   long moves_finished = 0;
 
   void write(const std::string& bytes) override {
+    if (closed_) throw link::LinkError("fake: port closed");
     for (char c : bytes) {
       partial_ += c;
       if (c == '\n') {
@@ -39,6 +43,7 @@ class FakeFirmware : public link::Transport {
   }
 
   std::string read(double timeout_s) override {
+    if (closed_) throw link::LinkError("fake: port closed");
     if (!started_) {
       started_ = true;
       if (banner) emit("READY PENSCRIPT 0.1.0-fake QUEUE:" + std::to_string(capacity));
@@ -100,6 +105,16 @@ class FakeFirmware : public link::Transport {
         alarmed_ = true;
         emit("ALARM 2 LIMIT_HIT limit switch X closed during motion");
       }
+      if (reset_after_moves >= 0 && moves_finished == reset_after_moves && !q.home) {
+        queue_.clear();
+        inbox_.clear();
+        received_at_reset = received.size();
+        emit("READY PENSCRIPT 0.1.0-fake QUEUE:" + std::to_string(capacity));
+      }
+      if (close_after_moves >= 0 && moves_finished == close_after_moves && !q.home) {
+        closed_ = true;
+        return;
+      }
     }
   }
 
@@ -158,7 +173,7 @@ class FakeFirmware : public link::Transport {
   }
 
   double now_ = 0, busy_until_ = -1;
-  bool started_ = false, alarmed_ = false;
+  bool started_ = false, alarmed_ = false, closed_ = false;
   long next_id_ = 0, moves_received_ = 0;
   std::string partial_;
   std::deque<Timed> inbox_, outbox_;

@@ -38,6 +38,40 @@ TEST(Protocol, ParsesTheMachinesMessages) {
   EXPECT_EQ(link::parse_message("OK ID:x FREE:").id, -1);  // malformed numbers are not guessed
 }
 
+TEST(Protocol, OnlyAnExactReplyIsTakenForOne) {
+  // Replies carry no checksum: a damaged one must not pass for another message.
+  EXPECT_TRUE(link::parse_message("OK ID:17 FREE:3").exact);
+  EXPECT_TRUE(link::parse_message("OK FREE:3").exact);
+  EXPECT_TRUE(link::parse_message("DONE ID:9 FREE:31").exact);
+  EXPECT_TRUE(link::parse_message("STATUS IDLE X:0 Y:-2 Z:300 FREE:5 HOMED:1").exact);
+  EXPECT_TRUE(link::parse_message("READY PENSCRIPT 0.1.0 QUEUE:16").exact);
+  EXPECT_FALSE(link::parse_message("OK ID:17 FREE:3DONE ID:4 FREE:2").exact);  // a lost line end
+  EXPECT_FALSE(link::parse_message("DONE ID:9 FREE:31 ID:12").exact);
+  EXPECT_FALSE(link::parse_message("DONE ID:09 FREE:31").exact);
+  EXPECT_FALSE(link::parse_message("DONE ID:9").exact);
+  EXPECT_FALSE(link::parse_message("STATUS IDLF X:0 Y:0 Z:0 FREE:5 HOMED:1").exact);
+  EXPECT_FALSE(link::parse_message("STATUS IDLE X:0 Y:0 Z:0 FREE:5 HOMED:3").exact);
+  Message resend = link::parse_message("ERR 13 bad checksum RESEND:42");
+  EXPECT_TRUE(resend.exact);
+  EXPECT_EQ(resend.resend, 42);
+  EXPECT_EQ(resend.code, "13");
+  EXPECT_TRUE(link::parse_message("ERR 11 target out of range").exact);
+  EXPECT_EQ(link::parse_message("ERR 11 target out of range").resend, -1);
+  // A flipped bit in the code gives another code with the wrong text: damaged, not a refusal.
+  EXPECT_FALSE(link::parse_message("ERR 11 bad checksum RESEND:42").exact);
+  EXPECT_FALSE(link::parse_message("ERR 14 bad line numbes RESEND:42").exact);
+  EXPECT_FALSE(link::parse_message("ERR 99 bad checksum").exact);
+}
+
+TEST(Protocol, NumberedLinesCarryTheFirmwaresChecksum) {
+  EXPECT_EQ(link::numbered_line(1, "HOME"), "N1 HOME*80\n");  // docs/protocol.md's example
+  const std::string l = link::numbered_line(1234, "MOVE X:1 Y:2 Z:3");
+  EXPECT_EQ(l.rfind("N1234 MOVE X:1 Y:2 Z:3*", 0), 0u);
+  unsigned x = 0;
+  for (char c : l.substr(0, l.find('*'))) x ^= static_cast<unsigned char>(c);
+  EXPECT_EQ(l.substr(l.find('*') + 1), std::to_string(x) + "\n");
+}
+
 TEST(Protocol, MoveLinesAreThePapersFormat) {
   machine::Move m{1200, 800, 200, machine::MoveKind::kDraw, 0};
   EXPECT_EQ(link::move_line(m), "MOVE X:1200 Y:800 Z:200\n");

@@ -215,4 +215,72 @@ TEST(Streamer, TimeLeftComesFromTheEstimateAndShrinks) {
   EXPECT_LT(left[left.size() / 2], left.front());
 }
 
+TEST(Streamer, OnMoveReportsSentAcceptedDoneOnceEachInOrder) {
+  FakeFirmware fw;
+  fw.latency_s = 0.003;
+  machine::Job job = sample_job(4, 9);
+  link::StreamOptions o = options();
+  std::vector<std::vector<link::MoveEvent>> seen(job.moves.size());
+  std::vector<long> order[3];
+  bool out_of_range = false;
+  o.on_move = [&](long move, link::MoveEvent e) {
+    if (move < 0 || static_cast<size_t>(move) >= seen.size()) {
+      out_of_range = true;
+      return;
+    }
+    seen[static_cast<size_t>(move)].push_back(e);
+    order[static_cast<int>(e)].push_back(move);
+  };
+  link::Streamer streamer(fw, o);
+  streamer.connect();
+  StreamResult r = streamer.run(job, nullptr);
+  ASSERT_EQ(r.outcome, StreamResult::Outcome::kDone) << r.message;
+  EXPECT_FALSE(out_of_range);
+  const std::vector<link::MoveEvent> life = {link::MoveEvent::kSent, link::MoveEvent::kAccepted,
+                                             link::MoveEvent::kDone};
+  for (size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i], life) << "move " << i;
+  for (const std::vector<long>& o2 : order) {
+    ASSERT_EQ(o2.size(), job.moves.size());
+    for (size_t i = 0; i < o2.size(); ++i) EXPECT_EQ(o2[i], static_cast<long>(i));
+  }
+  EXPECT_EQ(r.progress.first_undone, job.moves.size());
+}
+
+TEST(Streamer, AResetMidJobSendsNothingMoreAndNamesTheFirstMoveNotDone) {
+  FakeFirmware fw;
+  fw.reset_after_moves = 25;
+  machine::Job job = sample_job(6, 12);
+  link::StreamOptions o = options();
+  long last_done = -1;
+  o.on_move = [&](long move, link::MoveEvent e) {
+    if (e == link::MoveEvent::kDone) last_done = move;
+  };
+  link::Streamer streamer(fw, o);
+  streamer.connect();
+  StreamResult r = streamer.run(job, nullptr);
+  EXPECT_EQ(r.outcome, StreamResult::Outcome::kReset) << r.message;
+  EXPECT_EQ(r.progress.first_undone, 25u);
+  EXPECT_EQ(last_done, 24);
+  EXPECT_NE(r.message.find("move 26 of " + std::to_string(job.moves.size())), std::string::npos)
+      << r.message;
+  EXPECT_NE(r.message.find("HOME"), std::string::npos) << r.message;
+  EXPECT_FALSE(r.pen_lifted);
+  // Not a byte after the banner: no STOP, no pen lift (the machine does not know where it is).
+  ASSERT_GT(fw.received_at_reset, 0u);
+  EXPECT_EQ(fw.received.size(), fw.received_at_reset);
+}
+
+TEST(Streamer, APortClosedMidJobIsALostLinkNamingTheFirstMoveNotDone) {
+  FakeFirmware fw;
+  fw.close_after_moves = 17;
+  machine::Job job = sample_job(5, 10);
+  link::Streamer streamer(fw, options());
+  streamer.connect();
+  StreamResult r = streamer.run(job, nullptr);
+  EXPECT_EQ(r.outcome, StreamResult::Outcome::kLinkLost) << r.message;
+  EXPECT_EQ(r.progress.first_undone, 17u);
+  EXPECT_NE(r.message.find("move 18 of"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("port closed"), std::string::npos) << r.message;
+}
+
 }  // namespace
