@@ -332,7 +332,12 @@ void Stepper::home_event() {
     case Stage::kSeek:
       if (hal_.limit_closed(a)) {
         stage_ = Stage::kBackoff;
-        home_count_ = ax.home_backoff;
+        // The carriage closed the switch while pushed toward it, so the gear play is taken up on
+        // the switch side. The back-off reverses: its first `backlash` steps only cross the play,
+        // with the carriage still at the switch. With compensation on they are added, so that the
+        // carriage itself ends home_backoff steps off the switch, which is position 0, with the
+        // play on the away side, as the planner assumes after HOME (its last direction +1).
+        home_count_ = ax.home_backoff + (ax.backlash > 0 ? ax.backlash : 0);
       } else if (home_count_ >= seek_limit(ax)) {
         raise_alarm(AlarmCode::kHomingFailed, a);
         return;

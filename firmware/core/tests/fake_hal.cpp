@@ -46,6 +46,7 @@ void FakeMachine::set_coils(int axis, uint8_t bits) {
   if (diff == 1 || diff == 7) {
     const int dir = diff == 1 ? 1 : -1;
     physical_[axis] += dir;
+    carriage_[axis] = std::clamp(carriage_[axis], physical_[axis] - play_[axis], physical_[axis]);
     steps_[axis].push_back({now_, dir});
   } else {
     faults_.push_back("axis " + std::to_string(axis) + " skipped phases");
@@ -55,7 +56,7 @@ void FakeMachine::set_coils(int axis, uint8_t bits) {
 
 bool FakeMachine::limit_closed(int axis) {
   if (forced_[axis] >= 0) return forced_[axis] == 1;
-  return physical_[axis] <= switch_at_[axis];
+  return carriage_[axis] <= switch_at_[axis];
 }
 
 int FakeMachine::serial_read() {

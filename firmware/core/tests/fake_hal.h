@@ -60,9 +60,14 @@ class FakeMachine : public fw::Hal {
   void home();
 
   // --- the simulated mechanism ---
+  // `physical` is the motor's position in steps; `carriage` the carriage's, which lags it by up
+  // to the gear play (as vm::AxisSim models it): it follows only once the play is taken up.
   int64_t physical(int axis) const { return physical_[axis]; }
-  void set_physical(int axis, int64_t steps) { physical_[axis] = steps; }
-  // The switch is closed while physical <= switch_at (unless forced).
+  int64_t carriage(int axis) const { return carriage_[axis]; }
+  // Puts motor and carriage at `steps`, the play taken up backwards (toward the switch).
+  void set_physical(int axis, int64_t steps) { physical_[axis] = carriage_[axis] = steps; }
+  void set_play(int axis, int64_t steps) { play_[axis] = steps; }
+  // The switch is closed while the carriage is at or below switch_at (unless forced).
   void set_switch_at(int axis, int64_t steps) { switch_at_[axis] = steps; }
   void force_switch(int axis, int state) { forced_[axis] = state; }  // -1 none, 0 open, 1 closed
   void set_write_limit(size_t bytes) { write_limit_ = bytes; }       // per serial_write call
@@ -92,6 +97,8 @@ class FakeMachine : public fw::Hal {
   size_t write_limit_ = 1 << 20;
 
   int64_t physical_[3] = {30, 30, 30};
+  int64_t carriage_[3] = {30, 30, 30};
+  int64_t play_[3] = {0, 0, 0};
   int64_t switch_at_[3] = {0, 0, 0};
   int forced_[3] = {-1, -1, -1};
   uint8_t coils_[3] = {0, 0, 0};

@@ -1,6 +1,9 @@
 // Homing: order Z, X, Y; back-off; zero; a switch already closed; a switch that never closes.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "fake_hal.h"
 
 namespace fwtest {
@@ -92,6 +95,77 @@ TEST(Homing, SwitchNeverClosingIsAnAlarmNotGrinding) {
   EXPECT_EQ(m.next_line(), "DONE ID:3 FREE:32");
   EXPECT_EQ(m.firmware().state(), fw::State::kIdle);
   EXPECT_EQ(m.command("MOVE X:10"), "OK ID:4 FREE:31");
+}
+
+// A machine whose gears have `play` steps of backlash on every axis, with the firmware's
+// compensation set to `compensation` steps, homed and then moved along X to each of `targets`.
+// Returns where the carriage was (relative to the switch) after each, homing first.
+std::vector<int64_t> carriage_along_x(int play, int compensation, const std::vector<int>& targets) {
+  fw::Config c = fw::protocol_test_config();
+  for (int a = 0; a < 3; ++a) c.axis[a].backlash = compensation;
+  FakeMachine m(c);
+  for (int a = 0; a < 3; ++a) {
+    m.set_play(a, play);
+    m.set_physical(a, 60);
+  }
+  m.boot();
+  m.next_line();
+  m.home();
+  EXPECT_TRUE(m.firmware().homed());
+  std::vector<int64_t> out = {m.carriage(kX)};
+  for (int t : targets) {
+    EXPECT_EQ(m.command("MOVE X:" + std::to_string(t)).rfind("OK", 0), 0u);
+    m.wait_done(1);
+    EXPECT_EQ(m.firmware().position(kX), t);
+    out.push_back(m.carriage(kX));
+  }
+  EXPECT_TRUE(m.faults().empty());
+  return out;
+}
+
+TEST(Homing, WithCompensationTheBackoffAlsoCrossesThePlay) {
+  fw::Config c = fw::protocol_test_config();
+  for (int a = 0; a < 3; ++a) c.axis[a].backlash = 7;
+  FakeMachine m(c);
+  for (int a = 0; a < 3; ++a) {
+    m.set_play(a, 7);
+    m.set_physical(a, 40);
+  }
+  m.boot();
+  m.next_line();
+  m.home();
+  const int backoff = c.axis[kX].home_backoff;
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_EQ(m.carriage(a), backoff) << "the carriage itself is backed off, not only the motor";
+    EXPECT_EQ(m.physical(a), backoff + 7) << "the motor is ahead by the play, taken up away";
+    EXPECT_EQ(m.firmware().position(a), 0);
+    int up = 0;
+    for (const StepRecord& s : m.steps(a)) up += s.dir > 0 ? 1 : 0;
+    EXPECT_EQ(up, backoff + 7) << a;
+  }
+}
+
+TEST(Homing, CompensatedMovesPutTheCarriageOnTargetBothWays) {
+  // Forward, backward (a reversal), backward again, forward (a reversal): with the play known,
+  // the carriage is at the target every time, measured from the homing's origin.
+  const int backoff = fw::protocol_test_config().axis[kX].home_backoff;
+  const std::vector<int> targets = {100, 50, 20, 80};
+  const std::vector<int64_t> at = carriage_along_x(7, 7, targets);
+  ASSERT_EQ(at.size(), targets.size() + 1);
+  EXPECT_EQ(at[0], backoff);
+  for (size_t i = 0; i < targets.size(); ++i) EXPECT_EQ(at[i + 1], targets[i] + backoff) << i;
+}
+
+TEST(Homing, WithoutCompensationTheCarriageLagsByThePlayGoingForward) {
+  // The firmware does not know the play: the back-off's first steps cross it unseen, so moving
+  // away from the switch the carriage is the play short of the target, and exact coming back.
+  const int backoff = fw::protocol_test_config().axis[kX].home_backoff;
+  const std::vector<int64_t> at = carriage_along_x(7, 0, {100, 50, 80});
+  ASSERT_EQ(at.size(), 4u);
+  EXPECT_EQ(at[0], backoff - 7);
+  EXPECT_EQ(at[1], 100 + backoff - 7);
+  EXPECT_EQ(at[2], 50 + backoff);
+  EXPECT_EQ(at[3], 80 + backoff - 7);
 }
 
 TEST(Homing, SwitchStuckClosedIsAnAlarm) {

@@ -87,6 +87,63 @@ TEST(VirtualMachine, DrawsASquareWithinAStepAndTheBacklash) {
   EXPECT_GT(s.mechanism.axes[0].steps_forward, 20 * p.axes[0].steps_per_mm());
 }
 
+TEST(VirtualMachine, WithCompensationHomingPutsTheCarriageAtZero) {
+  // The firmware knows the play: its back-off crosses it first, so the carriage itself (not only
+  // the motor) ends where the firmware's 0 is, within the step at which the switch closed.
+  vm::VmOptions o = default_options();
+  o.compensate_backlash = true;
+  vm::VirtualMachine machine(o);
+  vmtest::Driver host(machine);
+  host.next_line();
+  host.command("HOME");
+  ASSERT_NE(host.wait_for("DONE ID:1", 120), "");
+  for (int a = 0; a < 3; ++a) {
+    const machine::AxisProfile& ap = machine.options().profile.axes[a];
+    ASSERT_GT(ap.backlash_mm, 10 / ap.steps_per_mm()) << "the test needs a play to see";
+    EXPECT_NEAR(machine.mechanism().position_mm(a), 0, 1.5 / ap.steps_per_mm()) << a;
+  }
+}
+
+TEST(VirtualMachine, WithCompensationASquareBothWaysRoundIsWithinSteps) {
+  // Round one way, then back the other: every side is drawn after a reversal of one axis. With
+  // compensation and the homing that knows the play, the whole trace is within the step rounding
+  // of the figure, with no backlash in the tolerance and no shift of the page.
+  vm::VmOptions o = default_options();
+  o.compensate_backlash = true;
+  vm::VirtualMachine machine(o);
+  const machine::Profile& p = machine.options().profile;
+  vmtest::Driver host(machine);
+  host.next_line();
+  host.command("HOME");
+  ASSERT_NE(host.wait_for("DONE ID:1", 120), "");
+  const Figure square = {{{20, 20}, {30, 20}, {30, 30}, {20, 30}, {20, 20}}};
+  std::vector<std::string> moves = {move_to(p, 20, 20, false), move_to(p, 20, 20, true)};
+  for (size_t i = 1; i < square[0].size(); ++i) {
+    moves.push_back(move_to(p, square[0][i].first, square[0][i].second, true));
+  }
+  for (size_t i = square[0].size() - 1; i-- > 0;) {
+    moves.push_back(move_to(p, square[0][i].first, square[0][i].second, true));
+  }
+  moves.push_back(move_to(p, 20, 20, false));
+  for (const std::string& m : moves) ASSERT_EQ(host.command(m).rfind("OK ID:", 0), 0u) << m;
+  ASSERT_TRUE(machine.run_until_idle(120000000));
+  const ink::Ink trace = machine.trace();
+  ASSERT_EQ(trace.strokes.size(), 1u);
+  const double step = 1 / p.axes[0].steps_per_mm();
+  ASSERT_GT(p.axes[0].backlash_mm, 10 * step);
+  const double tolerance = std::hypot(2 * step, 2 * step);
+  for (const ink::Point& pt : trace.strokes[0]) {
+    EXPECT_LE(vmtest::figure_distance(pt.x, pt.y, square), tolerance) << pt.x << "," << pt.y;
+  }
+  for (const auto& corner : square[0]) {
+    double nearest = INFINITY;
+    for (const ink::Point& pt : trace.strokes[0]) {
+      nearest = std::fmin(nearest, std::hypot(pt.x - corner.first, pt.y - corner.second));
+    }
+    EXPECT_LE(nearest, tolerance) << corner.first << "," << corner.second;
+  }
+}
+
 TEST(VirtualMachine, ResetLosesThePositionAndSaysHelloAgain) {
   vm::VirtualMachine machine(default_options());
   vmtest::Driver host(machine);
