@@ -38,6 +38,7 @@ VmRun run_on_vm(const machine::Job& job, const machine::Profile& profile,
   out.underruns = r.progress.underruns;
   out.max_in_flight = r.max_in_flight;
   out.moves = job.moves.size();
+  out.min_travel_clearance_mm = transport.machine().stats().mechanism.min_travel_clearance_mm;
   return out;
 }
 

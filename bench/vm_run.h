@@ -21,6 +21,8 @@ struct VmRun {
   size_t underruns = 0;   // the streamer found the firmware's queue empty mid-job
   size_t max_in_flight = 0;
   size_t moves = 0;
+  // The VM's smallest tip-to-paper gap during pen-up travel (mm): > 0 means no pen-up move dragged.
+  double min_travel_clearance_mm = 0;
 };
 
 // Homes the machine, then streams `job` through link::Streamer over vm::InProcessTransport. Throws

@@ -1,5 +1,7 @@
 #include "mechanism.h"
 
+#include <algorithm>
+
 namespace vm {
 
 MechanismParams mechanism_params(const machine::Profile& profile,
@@ -34,7 +36,12 @@ double Mechanism::contact_z_here() const {
 }
 
 void Mechanism::set_coils(int axis, uint8_t in_bits, uint64_t now_us) {
-  if (axes_.at(axis).set_coils(in_bits, now_us)) record(now_us);
+  if (!axes_.at(axis).set_coils(in_bits, now_us)) return;
+  record(now_us);
+  if (axis != 2 && !pen_touching()) {
+    min_travel_clearance_mm_ =
+        std::min(min_travel_clearance_mm_, contact_z_here() - position_mm(2));
+  }
 }
 
 void Mechanism::place(int axis, double carriage_mm, uint64_t now_us) {
@@ -53,6 +60,7 @@ MechanismStats Mechanism::stats() const {
   MechanismStats s;
   for (int a = 0; a < 3; ++a) s.axes[a] = axes_[a].stats();
   s.strokes = trace_.stroke_count();
+  s.min_travel_clearance_mm = min_travel_clearance_mm_;
   return s;
 }
 

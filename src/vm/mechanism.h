@@ -4,6 +4,7 @@
 #include <stdint.h>
 
 #include <array>
+#include <cmath>
 
 #include "axis_sim.h"
 #include "ink/ink.h"
@@ -31,6 +32,9 @@ MechanismParams mechanism_params(const machine::Profile& profile,
 struct MechanismStats {
   std::array<AxisStats, 3> axes;
   size_t strokes = 0;
+  // The smallest gap between tip and paper (mm) seen while X or Y moved with the pen off the
+  // paper: how close pen-up travel came to dragging ink. Infinite until the first such move.
+  double min_travel_clearance_mm = INFINITY;
 };
 
 class Mechanism {
@@ -60,6 +64,7 @@ class Mechanism {
   MechanismParams params_;
   std::array<AxisSim, 3> axes_;
   TraceRecorder trace_;
+  double min_travel_clearance_mm_ = INFINITY;
 };
 
 }  // namespace vm

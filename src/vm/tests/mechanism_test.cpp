@@ -63,6 +63,21 @@ TEST(Mechanism, DrawsInPaperCoordinatesOnlyWhilePenTouches) {
   EXPECT_NEAR(ink.strokes[0].back().y, 31 - 5, 1e-9);
 }
 
+TEST(Mechanism, RecordsTheClosestPenUpTravelCameToThePaper) {
+  vm::Mechanism m(vm::mechanism_params(flat_profile(), {20, 30, 9}));
+  EXPECT_TRUE(std::isinf(m.stats().min_travel_clearance_mm));
+  Driver d{m};
+  d.move(2, 0.6);  // z 9.6: a Z move alone is not travel
+  EXPECT_TRUE(std::isinf(m.stats().min_travel_clearance_mm));
+  d.move(0, 1);
+  EXPECT_NEAR(m.stats().min_travel_clearance_mm, 0.4, 1e-9);
+  d.move(2, 0.8);  // touching: drawing is not travel
+  d.move(1, 1);
+  d.move(2, -1.2);  // z 9.2
+  d.move(0, -1);
+  EXPECT_NEAR(m.stats().min_travel_clearance_mm, 0.4, 1e-9) << "the closest, not the last";
+}
+
 TEST(Mechanism, FlexMakesThePaperFurtherAwayFarFromTheScrews) {
   machine::Profile p = flat_profile();
   p.z_compensation = {0, 0, 0.01, 40, 0.0, 60};  // 0.01 mm per mm beyond 40 mm in x
