@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <thread>
 
 #include "machine/profile.h"
 #include "synth/rnn/line_ink.h"
@@ -40,34 +39,21 @@ class RnnEngine : public Engine {
     so.bias = options.bias;
     so.seed = options.seed;
 
-    // Blank lines need no network; the others are split into one batch per thread.
-    std::vector<size_t> todo;
+    so.threads = threads_;
+
+    // Blank lines need no network; the others are one batch over the threads.
+    std::vector<std::string> texts;
+    std::vector<size_t> ids;
     for (size_t i = 0; i < lines.size(); ++i)
-      if (lines[i].find_first_not_of(' ') != std::string::npos) todo.push_back(i);
+      if (lines[i].find_first_not_of(' ') != std::string::npos) {
+        texts.push_back(lines[i]);
+        ids.push_back(i);
+      }
     std::vector<SampledLine> sampled(lines.size());
-    const size_t groups = std::min<size_t>(size_t(threads_), std::max<size_t>(todo.size(), 1));
-    std::vector<std::thread> workers;
-    std::vector<std::exception_ptr> errors(groups);
-    for (size_t g = 0; g < groups; ++g) {
-      workers.emplace_back([&, g] {
-        try {
-          std::vector<std::string> texts;
-          std::vector<size_t> ids;
-          for (size_t j = g; j < todo.size(); j += groups) {
-            texts.push_back(lines[todo[j]]);
-            ids.push_back(todo[j]);
-          }
-          if (texts.empty()) return;
-          auto out = sampler_.sample(texts, so, priming, ids);
-          for (size_t j = 0; j < ids.size(); ++j) sampled[ids[j]] = std::move(out[j]);
-        } catch (...) {
-          errors[g] = std::current_exception();
-        }
-      });
+    if (!texts.empty()) {
+      auto out = sampler_.sample(texts, so, priming, ids);
+      for (size_t j = 0; j < ids.size(); ++j) sampled[ids[j]] = std::move(out[j]);
     }
-    for (auto& w : workers) w.join();
-    for (auto& e : errors)
-      if (e) std::rethrow_exception(e);
 
     std::vector<ink::Ink> out;
     for (size_t i = 0; i < lines.size(); ++i) {

@@ -2,17 +2,22 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <stdexcept>
+#include <thread>
 
 namespace synth::rnn {
 namespace {
 
 using Eigen::MatrixXf;
 using Eigen::VectorXf;
+// std::exp(-x) in float is exactly 0 for x beyond 103.97 (under half the smallest denormal).
+constexpr float kExpUnderflow = 104.0f;
 using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-MatrixXf matrix(const ModelFile& file, const std::string& name) {
+RowMajor matrix(const ModelFile& file, const std::string& name) {
   const Tensor& t = file.tensors.at("p/" + name);
   const int64_t rows = t.shape.at(0), cols = t.shape.size() > 1 ? t.shape[1] : 1;
   return Eigen::Map<const RowMajor>(t.data.data(), rows, cols);
@@ -44,118 +49,121 @@ struct Random {
   }
 };
 
-struct Layer {
-  MatrixXf w_x, w_below, w_window, w_hh;  // w_below is empty for the first layer
-  VectorXf b;
-};
-
 }  // namespace
 
 struct Sampler::Impl {
   ModelInfo info;
-  std::vector<Layer> layers;
-  MatrixXf win_w;
-  VectorXf win_b;
-  MatrixXf out_w;
-  VectorXf out_b;
+  Eigen::Index h = 0, a = 0, k = 0, m = 0, layers = 0;
+  // The state of a line is one column [x (3); window (A); h_1; ...; h_L], so each layer's input is
+  // a slice of it and one matrix-vector product per layer does what three did. Layer n reads x and
+  // the window (the first 3 + A rows) and h_{n-1}, h_n (layer 1: h_1): for layers 1 and 2 that is
+  // one contiguous slice from the top, deeper layers take two products.
+  std::vector<RowMajor> w;  // per layer: columns in the order of the state's rows
+  std::vector<VectorXf> bias;
+  RowMajor win_w, out_w;
+  VectorXf win_b, out_b;
 
-  // The recurrent state of a batch of lines (one column each).
-  struct State {
-    std::vector<MatrixXf> h, c;
-    MatrixXf window, kappa;
+  Eigen::Index top() const { return 3 + a; }
+  Eigen::Index h_at(Eigen::Index n) const { return top() + n * h; }  // row of h_{n+1}
+  // The hidden rows layer n (from 0) reads after x and the window.
+  Eigen::Index reads_from(Eigen::Index n) const { return n == 0 ? h_at(0) : h_at(n - 1); }
+  Eigen::Index reads_rows(Eigen::Index n) const { return n == 0 ? h : 2 * h; }
+
+  // One line's recurrent state, and the scratch its step writes (allocated once per line, so the
+  // step itself allocates nothing).
+  struct LineState {
+    VectorXf s, c, kappa, gates, abk, y;
+    std::vector<int> chars;
   };
 
-  State start(Eigen::Index batch) const {
-    State s;
-    const int h = info.sizes.hidden;
-    for (size_t n = 0; n < layers.size(); ++n) {
-      s.h.push_back(MatrixXf::Zero(h, batch));
-      s.c.push_back(MatrixXf::Zero(h, batch));
-    }
-    s.window = MatrixXf::Zero(Eigen::Index(info.alphabet.size()), batch);
-    s.kappa = MatrixXf::Zero(info.sizes.window, batch);
-    return s;
+  LineState start(std::vector<int> chars) const {
+    LineState l;
+    l.s = VectorXf::Zero(h_at(layers));
+    l.c = VectorXf::Zero(layers * h);
+    l.kappa = VectorXf::Zero(k);
+    l.gates.resize(4 * h);
+    l.abk.resize(3 * k);
+    l.y.resize(out_b.size());
+    l.chars = std::move(chars);
+    return l;
   }
 
-  static void lstm(MatrixXf gates, MatrixXf& h, MatrixXf& c) {
-    const Eigen::Index n = h.rows();
+  void lstm(LineState& l, Eigen::Index n) const {
+    auto gates = l.gates.array();
     auto sig = [](const auto& x) { return (1 + (-x).exp()).inverse(); };
-    const auto i = sig(gates.middleRows(0, n).array());
-    const auto f = sig(gates.middleRows(n, n).array());
-    const auto g = gates.middleRows(2 * n, n).array().tanh();
-    const auto o = sig(gates.middleRows(3 * n, n).array());
-    c = (f * c.array() + i * g).matrix();
-    h = (o * c.array().tanh()).matrix();
+    auto c = l.c.segment(n * h, h).array();
+    c = sig(gates.segment(h, h)) * c + sig(gates.segment(0, h)) * gates.segment(2 * h, h).tanh();
+    l.s.segment(h_at(n), h).array() = sig(gates.segment(3 * h, h)) * c.tanh();
   }
 
-  // One step for the batch: x [3,B] normalised input; chars[b] the character indices of line b.
-  // Returns the raw outputs [O,B]; phi_end[b] says whether the attention has passed the last
-  // character of line b, and focus[b] is the character the attention is most on.
-  MatrixXf step(State& s, const MatrixXf& x, const std::vector<std::vector<int>>& chars,
-                std::vector<char>* passed_end, std::vector<int>* focus) const {
-    const Eigen::Index batch = x.cols();
-    const int k = info.sizes.window;
-    const Layer& first = layers[0];
-    MatrixXf gates = first.w_x * x + first.w_window * s.window + first.w_hh * s.h[0];
-    gates.colwise() += first.b;
-    lstm(std::move(gates), s.h[0], s.c[0]);
-    MatrixXf abk = ((win_w * s.h[0]).colwise() + win_b).array().exp().matrix();
-    s.kappa += abk.middleRows(2 * k, k);
-    s.window.setZero();
-    for (Eigen::Index b = 0; b < batch; ++b) {
-      const auto& line = chars[size_t(b)];
-      float best = -1, last_best = -1;
-      int best_u = 0;
-      for (size_t u = 0; u <= line.size(); ++u) {
-        float phi = 0;
-        for (int j = 0; j < k; ++j) {
-          const float d = s.kappa(j, b) - float(u);
-          phi += abk(j, b) * std::exp(-abk(k + j, b) * d * d);
-        }
-        if (u < line.size()) {
-          s.window(line[u], b) += phi;
-          if (phi > best) {
-            best = phi;
-            best_u = int(u);
-          }
-        } else {
-          last_best = phi;
-        }
+  void layer(LineState& l, Eigen::Index n) const {
+    const RowMajor& wn = w[size_t(n)];
+    const Eigen::Index from = reads_from(n), rows = reads_rows(n);
+    if (from == top()) {
+      l.gates.noalias() = wn * l.s.head(top() + rows);
+    } else {
+      l.gates.noalias() = wn.leftCols(top()) * l.s.head(top());
+      l.gates.noalias() += wn.rightCols(rows) * l.s.segment(from, rows);
+    }
+    l.gates += bias[size_t(n)];
+    lstm(l, n);
+  }
+
+  // One step of one line with input x (normalised, already in s.head(3)): afterwards l.y holds the
+  // raw outputs; `passed_end` says whether the attention has passed the last character, `focus` is
+  // the character it is most on.
+  void step(LineState& l, bool* passed_end, int* focus) const {
+    layer(l, 0);
+    l.abk.noalias() = win_w * l.s.segment(h_at(0), h);
+    l.abk = (l.abk + win_b).array().exp().matrix();
+    l.kappa += l.abk.segment(2 * k, k);
+    auto window = l.s.segment(3, a);
+    window.setZero();
+    float best = -1, last_best = -1;
+    int best_u = 0;
+    const size_t length = l.chars.size();
+    for (size_t u = 0; u <= length; ++u) {
+      float phi = 0;
+      for (Eigen::Index j = 0; j < k; ++j) {
+        const float d = l.kappa(j) - float(u);
+        const float e = l.abk(k + j) * d * d;
+        // exp(-e) is exactly 0 in float beyond this, so skipping it changes nothing.
+        if (e < kExpUnderflow) phi += l.abk(j) * std::exp(-e);
       }
-      if (passed_end) (*passed_end)[size_t(b)] = last_best > best;
-      if (focus) (*focus)[size_t(b)] = best_u;
+      if (u < length) {
+        window(l.chars[u]) += phi;
+        if (phi > best) {
+          best = phi;
+          best_u = int(u);
+        }
+      } else {
+        last_best = phi;
+      }
     }
-    for (size_t n = 1; n < layers.size(); ++n) {
-      const Layer& l = layers[n];
-      MatrixXf g = l.w_x * x + l.w_below * s.h[n - 1] + l.w_window * s.window + l.w_hh * s.h[n];
-      g.colwise() += l.b;
-      lstm(std::move(g), s.h[n], s.c[n]);
-    }
-    MatrixXf out = out_b.replicate(1, batch);
-    const int h = info.sizes.hidden;
-    for (size_t n = 0; n < layers.size(); ++n)
-      out.noalias() += out_w.middleCols(Eigen::Index(n) * h, h) * s.h[n];
-    return out;
+    if (passed_end) *passed_end = last_best > best;
+    if (focus) *focus = best_u;
+    for (Eigen::Index n = 1; n < layers; ++n) layer(l, n);
+    l.y.noalias() = out_w * l.s.segment(h_at(0), layers * h);
+    l.y += out_b;
   }
 
-  // Draws a normalised pen move from one column of outputs.
-  std::array<float, 3> draw(const Eigen::Ref<const VectorXf>& y, double bias, double temperature,
-                            Random& rng) const {
-    const int m = info.sizes.mixtures;
-    VectorXf logits = y.segment(1, m) * float(1 + bias);
-    logits.array() -= logits.maxCoeff();
-    VectorXf pi = logits.array().exp();
+  // Draws a normalised pen move from a line's outputs.
+  std::array<float, 3> draw(const VectorXf& y, double sampling_bias, double temperature,
+                            Random& rng, VectorXf& pi) const {
+    pi = y.segment(1, m) * float(1 + sampling_bias);
+    pi.array() -= pi.maxCoeff();
+    pi = pi.array().exp();
     double u = rng.uniform() * double(pi.sum());
-    int j = 0;
+    Eigen::Index j = 0;
     for (; j < m - 1; ++j) {
       u -= double(pi(j));
       if (u <= 0) break;
     }
     const double mx = y(1 + m + j), my = y(1 + 2 * m + j);
     const double sx =
-        std::exp(std::clamp(double(y(1 + 3 * m + j)), -8.0, 6.0) - bias) * temperature;
+        std::exp(std::clamp(double(y(1 + 3 * m + j)), -8.0, 6.0) - sampling_bias) * temperature;
     const double sy =
-        std::exp(std::clamp(double(y(1 + 4 * m + j)), -8.0, 6.0) - bias) * temperature;
+        std::exp(std::clamp(double(y(1 + 4 * m + j)), -8.0, 6.0) - sampling_bias) * temperature;
     const double rho = std::tanh(double(y(1 + 5 * m + j))) * (1 - 1e-4);
     const double z1 = rng.normal(), z2 = rng.normal();
     const double p_eos = 1 / (1 + std::exp(-double(y(0))));
@@ -174,102 +182,86 @@ struct Sampler::Impl {
     return out;
   }
 
-  // Samples the given lines together; biases[i] and attempt numbers per line.
-  std::vector<SampledLine> run(const std::vector<std::string>& texts,
-                               const std::vector<size_t>& line_ids,
-                               const std::vector<double>& biases, int attempt,
-                               const SampleOptions& options, const Priming* priming) const {
-    const Eigen::Index batch = Eigen::Index(texts.size());
-    std::vector<std::vector<int>> chars;
-    std::vector<Random> rngs;
+  std::array<float, 3> normalised(const std::array<float, 3>& o) const {
+    return {(o[0] - info.norm.mean[0]) / info.norm.std[0],
+            (o[1] - info.norm.mean[1]) / info.norm.std[1], o[2]};
+  }
+
+  // Samples one line to its end (or until the runaway guard stops it). Each line is computed on
+  // its own, so its ink does not depend on which other lines share its batch or thread.
+  SampledLine line(const std::string& text, size_t line_id, double sampling_bias, int attempt,
+                   const SampleOptions& options, const Priming* priming) const {
     const std::string prefix = priming ? priming->line.text + " " : "";
-    for (size_t i = 0; i < texts.size(); ++i) {
-      chars.push_back(encode_text(prefix + texts[i]));
-      rngs.emplace_back(mix(mix(options.seed) + line_ids[i]) + uint64_t(attempt));
-    }
-    State s = start(batch);
-    MatrixXf x = MatrixXf::Zero(3, batch);
-    auto normalised = [this](const std::array<float, 3>& o) {
-      return std::array<float, 3>{(o[0] - info.norm.mean[0]) / info.norm.std[0],
-                                  (o[1] - info.norm.mean[1]) / info.norm.std[1], o[2]};
-    };
+    LineState l = start(encode_text(prefix + text));
+    Random rng(mix(mix(options.seed) + line_id) + uint64_t(attempt));
+    VectorXf pi(m);
     if (priming) {
       for (const auto& o : priming->line.offsets) {
-        step(s, x, chars, nullptr, nullptr);
+        step(l, nullptr, nullptr);
         const auto n = normalised(o);
-        for (Eigen::Index b = 0; b < batch; ++b)
-          for (int d = 0; d < 3; ++d) x(d, b) = n[size_t(d)];
+        for (int d = 0; d < 3; ++d) l.s(d) = n[size_t(d)];
       }
     }
-    std::vector<SampledLine> out(texts.size());
-    std::vector<char> done(texts.size(), 0), passed(texts.size(), 0);
-    std::vector<int> focus(texts.size(), 0), last_focus(texts.size(), -1);
-    std::vector<size_t> on_focus(texts.size(), 0), cap(texts.size());
-    for (size_t i = 0; i < texts.size(); ++i) {
-      out[i].bias = biases[i];
-      cap[i] =
-          size_t(options.max_points_per_char * double(std::max<size_t>(texts[i].size(), 1))) + 10;
-    }
-    size_t remaining = texts.size();
-    while (remaining > 0) {
-      MatrixXf y = step(s, x, chars, &passed, &focus);
-      for (Eigen::Index b = 0; b < batch; ++b) {
-        const size_t i = size_t(b);
-        if (done[i]) continue;
-        const auto n = draw(y.col(b), biases[i], options.temperature, rngs[i]);
-        for (int d = 0; d < 3; ++d) x(d, b) = n[size_t(d)];
-        const float dx = n[0] * info.norm.std[0] + info.norm.mean[0];
-        const float dy = n[1] * info.norm.std[1] + info.norm.mean[1];
-        const bool pen_down = !out[i].offsets.empty() && out[i].offsets.back()[2] < 0.5f;
-        out[i].offsets.push_back({dx, dy, n[2]});
-        on_focus[i] = focus[i] == last_focus[i] ? on_focus[i] + 1 : 0;
-        last_focus[i] = focus[i];
-        const bool wild = pen_down && std::hypot(dx, dy) > 4.0f;  // a scribble, not a letter
-        if (passed[i] && !out[i].offsets.empty()) {
-          out[i].offsets.back()[2] = 1;
-          done[i] = 1;
-        } else if (out[i].offsets.size() >= cap[i] ||
-                   on_focus[i] > options.max_points_on_one_char || wild) {
-          out[i].runaway = true;
-          out[i].offsets.back()[2] = 1;
-          done[i] = 1;
-        }
-        if (done[i]) {
-          --remaining;
-          x.col(b).setZero();
-        }
+    SampledLine out;
+    out.bias = sampling_bias;
+    const size_t cap =
+        size_t(options.max_points_per_char * double(std::max<size_t>(text.size(), 1))) + 10;
+    int last_focus = -1;
+    size_t on_focus = 0;
+    for (;;) {
+      bool passed = false;
+      int focus = 0;
+      step(l, &passed, &focus);
+      const auto n = draw(l.y, sampling_bias, options.temperature, rng, pi);
+      for (int d = 0; d < 3; ++d) l.s(d) = n[size_t(d)];
+      const float dx = n[0] * info.norm.std[0] + info.norm.mean[0];
+      const float dy = n[1] * info.norm.std[1] + info.norm.mean[1];
+      const bool pen_down = !out.offsets.empty() && out.offsets.back()[2] < 0.5f;
+      out.offsets.push_back({dx, dy, n[2]});
+      on_focus = focus == last_focus ? on_focus + 1 : 0;
+      last_focus = focus;
+      const bool wild = pen_down && std::hypot(dx, dy) > 4.0f;  // a scribble, not a letter
+      if (passed) {
+        out.offsets.back()[2] = 1;
+        return out;
+      }
+      if (out.offsets.size() >= cap || on_focus > options.max_points_on_one_char || wild) {
+        out.runaway = true;
+        out.offsets.back()[2] = 1;
+        return out;
       }
     }
-    return out;
   }
 };
 
 Sampler::Sampler(const ModelFile& file, const std::string& path) : impl_(std::make_unique<Impl>()) {
-  impl_->info = info_from_json(file.header, path);
-  check_parameters(file, impl_->info, path);
-  const int64_t a = int64_t(impl_->info.alphabet.size()), h = impl_->info.sizes.hidden;
-  Layer first;
-  MatrixXf w_ih = matrix(file, "l1_w_ih");
-  first.w_x = w_ih.leftCols(3);
-  first.w_window = w_ih.rightCols(a);
-  first.w_hh = matrix(file, "l1_w_hh");
-  first.b = vector(file, "l1_b");
-  impl_->layers.push_back(std::move(first));
-  for (int n = 2; n <= impl_->info.sizes.layers; ++n) {
+  Impl& s = *impl_;
+  s.info = info_from_json(file.header, path);
+  check_parameters(file, s.info, path);
+  s.h = s.info.sizes.hidden;
+  s.a = Eigen::Index(s.info.alphabet.size());
+  s.k = s.info.sizes.window;
+  s.m = s.info.sizes.mixtures;
+  s.layers = s.info.sizes.layers;
+  // Layer 1: w_ih is [x | window], w_hh reads h_1: together they match the state's rows.
+  const RowMajor w1_ih = matrix(file, "l1_w_ih"), w1_hh = matrix(file, "l1_w_hh");
+  RowMajor w1(4 * s.h, s.top() + s.h);
+  w1 << w1_ih, w1_hh;
+  s.w.push_back(std::move(w1));
+  s.bias.push_back(vector(file, "l1_b"));
+  // Layer n >= 2: w_ih is [x | h_{n-1} | window]; reordered to [x | window | h_{n-1} | h_n].
+  for (int n = 2; n <= s.info.sizes.layers; ++n) {
     const std::string l = "l" + std::to_string(n);
-    Layer layer;
-    MatrixXf w = matrix(file, l + "_w_ih");
-    layer.w_x = w.leftCols(3);
-    layer.w_below = w.middleCols(3, h);
-    layer.w_window = w.rightCols(a);
-    layer.w_hh = matrix(file, l + "_w_hh");
-    layer.b = vector(file, l + "_b_ih") + vector(file, l + "_b_hh");
-    impl_->layers.push_back(std::move(layer));
+    const RowMajor ih = matrix(file, l + "_w_ih"), hh = matrix(file, l + "_w_hh");
+    RowMajor wn(4 * s.h, s.top() + 2 * s.h);
+    wn << ih.leftCols(3), ih.rightCols(s.a), ih.middleCols(3, s.h), hh;
+    s.w.push_back(std::move(wn));
+    s.bias.push_back(vector(file, l + "_b_ih") + vector(file, l + "_b_hh"));
   }
-  impl_->win_w = matrix(file, "win_w");
-  impl_->win_b = vector(file, "win_b");
-  impl_->out_w = matrix(file, "out_w");
-  impl_->out_b = vector(file, "out_b");
+  s.win_w = matrix(file, "win_w");
+  s.win_b = vector(file, "win_b");
+  s.out_w = matrix(file, "out_w");
+  s.out_b = vector(file, "out_b");
 }
 
 Sampler::~Sampler() = default;
@@ -288,40 +280,56 @@ std::vector<SampledLine> Sampler::sample(const std::vector<std::string>& texts,
   if (ids.empty())
     for (size_t i = 0; i < texts.size(); ++i) ids.push_back(i);
   if (ids.size() != texts.size()) throw std::invalid_argument("one line id per line");
-  std::vector<SampledLine> result =
-      impl_->run(texts, ids, std::vector<double>(texts.size(), options.bias), 0, options, priming);
-  for (int attempt = 1; attempt <= options.max_retries; ++attempt) {
-    std::vector<std::string> again;
-    std::vector<size_t> again_ids;
-    std::vector<double> biases;
-    std::vector<size_t> where;
-    for (size_t i = 0; i < result.size(); ++i)
-      if (result[i].runaway) {
-        again.push_back(texts[i]);
-        again_ids.push_back(ids[i]);
-        where.push_back(i);
-        biases.push_back(result[i].bias + options.retry_bias_step);
+  if (options.threads < 1) throw std::invalid_argument("threads must be at least 1");
+
+  // Longest lines first, taken by whichever thread is free, so the threads finish together.
+  std::vector<size_t> order(texts.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t x, size_t y) { return texts[x].size() > texts[y].size(); });
+  std::vector<SampledLine> result(texts.size());
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t at; (at = next++) < order.size();) {
+      const size_t i = order[at];
+      double b = options.bias;
+      result[i] = impl_->line(texts[i], ids[i], b, 0, options, priming);
+      for (int attempt = 1; attempt <= options.max_retries && result[i].runaway; ++attempt) {
+        b += options.retry_bias_step;
+        result[i] = impl_->line(texts[i], ids[i], b, attempt, options, priming);
+        result[i].retries = attempt;
       }
-    if (again.empty()) break;
-    std::vector<SampledLine> retried =
-        impl_->run(again, again_ids, biases, attempt, options, priming);
-    for (size_t j = 0; j < again.size(); ++j) {
-      retried[j].retries = attempt;
-      result[where[j]] = std::move(retried[j]);
     }
+  };
+  const size_t threads = std::min<size_t>(size_t(options.threads), texts.size());
+  std::vector<std::thread> workers;
+  std::vector<std::exception_ptr> errors(threads);
+  for (size_t t = 1; t < threads; ++t)
+    workers.emplace_back([&, t] {
+      try {
+        work();
+      } catch (...) {
+        errors[t] = std::current_exception();
+      }
+    });
+  try {
+    work();
+  } catch (...) {
+    errors[0] = std::current_exception();
   }
+  for (auto& w : workers) w.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
   return result;
 }
 
 std::vector<std::vector<float>> Sampler::outputs(const Example& example) const {
-  Impl::State s = impl_->start(1);
-  std::vector<std::vector<int>> chars = {example.chars};
-  MatrixXf x = MatrixXf::Zero(3, 1);
+  Impl::LineState l = impl_->start(example.chars);
   std::vector<std::vector<float>> rows;
   for (const auto& o : example.offsets) {
-    MatrixXf y = impl_->step(s, x, chars, nullptr, nullptr);
-    rows.emplace_back(y.data(), y.data() + y.size());
-    for (int d = 0; d < 3; ++d) x(d, 0) = o[size_t(d)];
+    impl_->step(l, nullptr, nullptr);
+    rows.emplace_back(l.y.data(), l.y.data() + l.y.size());
+    for (int d = 0; d < 3; ++d) l.s(d) = o[size_t(d)];
   }
   return rows;
 }

@@ -1,6 +1,10 @@
 // Sampling from the network with Eigen (a forward step is several times faster than libtorch at
-// small batch; tests/parity_test.cpp keeps the two equal). Lines are sampled together as one batch,
-// each line with its own random stream, so the same seed gives the same ink.
+// small batch; tests/sampler_test.cpp keeps the two equal). A batch of lines is one call, spread
+// over threads; each line is computed on its own with its own random stream, so the same seed
+// gives the same ink whatever the batch or the number of threads. (Matrix-vector products per
+// line, not one matrix-matrix product over the batch: in this SSE2 build Eigen's GEMM is no faster
+// per line, and a GEMM over one column rounds differently from one over several, so a line's ink
+// would change with its batch-mates; docs/training.md has the measurements.)
 #pragma once
 #include <array>
 #include <cstdint>
@@ -24,6 +28,7 @@ struct SampleOptions {
   size_t max_points_on_one_char = 80;
   int max_retries = 3;
   double retry_bias_step = 0.75;
+  int threads = 1;  // lines are shared out over this many threads, longest first
 };
 
 // Handwriting to imitate (Graves 5.5): the network first reads these offsets (x-heights, as a

@@ -39,6 +39,25 @@ TEST(Sampler, MatchesLibtorchForwardPass) {
   EXPECT_LT(worst, 1e-4);
 }
 
+// Sizes where Eigen's products take their blocked paths (the tiny model's are coefficient-wise),
+// and three layers, where layer 3's input is two slices of the state.
+TEST(Sampler, MatchesLibtorchWithThreeLayersAndLargerSizes) {
+  ModelInfo info = tiny_info();
+  info.sizes = {48, 3, 5, 6};
+  ModelFile model = initial_model(info, 9);
+  for (auto& [name, t] : model.tensors)
+    for (float& v : t.data) v *= 2.0f;
+  const Example ex = encode(testing::synthetic_lines({"cab bac"}, 4).at(0), info);
+  const auto expected = torch_outputs(model, ex);
+  const auto actual = Sampler(model, "<three layers>").outputs(ex);
+  ASSERT_EQ(expected.size(), actual.size());
+  double worst = 0;
+  for (size_t t = 0; t < expected.size(); ++t)
+    for (size_t j = 0; j < expected[t].size(); ++j)
+      worst = std::max(worst, double(std::fabs(expected[t][j] - actual[t][j])));
+  EXPECT_LT(worst, 1e-4);
+}
+
 TEST(Sampler, SavedAndLoadedModelGivesIdenticalOutputs) {
   const ModelInfo info = tiny_info();
   const ModelFile model = initial_model(info, 3);
@@ -65,6 +84,47 @@ TEST(Sampler, SameSeedSameInkOtherSeedOtherInk) {
   o.seed = 42;
   const auto alone = sampler.sample({"cab a"}, o, nullptr, {1});
   EXPECT_EQ(alone[0].offsets, a[1].offsets);
+}
+
+// A network of the shipped model's sizes: a line's ink must not depend on its batch-mates or the
+// number of threads (a matrix-matrix product over one column rounds differently from one over
+// several, which is why the sampler computes each line on its own).
+TEST(Sampler, LineIsTheSameAloneInABatchAndOnAnyNumberOfThreads) {
+  ModelInfo info = tiny_info();
+  info.sizes = {200, 2, 10, 20};
+  ModelFile model = initial_model(info, 2);
+  for (int j = 0; j < 10; ++j) model.tensors.at("p/win_b").data[size_t(20 + j)] = -1.0f;
+  const Sampler sampler(model, "<200 x 2>");
+  SampleOptions o;
+  o.seed = 5;
+  const std::vector<std::string> texts = {"abc", "cab a", "b", "ccba"};
+  const auto together = sampler.sample(texts, o);
+  o.threads = 3;
+  const auto threaded = sampler.sample(texts, o);
+  o.threads = 1;
+  for (size_t i = 0; i < texts.size(); ++i) {
+    ASSERT_FALSE(together[i].offsets.empty());
+    EXPECT_EQ(threaded[i].offsets, together[i].offsets) << i;
+    EXPECT_EQ(sampler.sample({texts[i]}, o, nullptr, {i})[0].offsets, together[i].offsets) << i;
+  }
+  o.threads = 0;
+  EXPECT_THROW(sampler.sample(texts, o), std::invalid_argument);
+}
+
+// Attention that moves about one character per point: every line ends by itself, after the
+// attention has passed its last character, so longer texts take more points.
+TEST(Sampler, LineEndsWhenTheAttentionPassesTheLastCharacter) {
+  ModelFile model = initial_model(tiny_info(), 11);
+  for (int j = 0; j < 3; ++j) model.tensors.at("p/win_b").data[size_t(6 + j)] = -1.0f;
+  const Sampler sampler(model, "<fast attention>");
+  const auto out = sampler.sample({"a", "abcabcabcabc"}, {});
+  for (const auto& l : out) {
+    EXPECT_FALSE(l.runaway);
+    EXPECT_EQ(l.retries, 0);
+    ASSERT_FALSE(l.offsets.empty());
+    EXPECT_EQ(l.offsets.back()[2], 1.0f);  // the pen lifts at the end
+  }
+  EXPECT_GT(out[1].offsets.size(), out[0].offsets.size());
 }
 
 TEST(Sampler, RefusesUnknownCharactersBeforeWork) {
@@ -94,6 +154,39 @@ TEST(Sampler, RunawayGuardRetriesWithHigherBiasAndStops) {
   const auto stuck = sampler.sample({"abc"}, o);
   EXPECT_TRUE(stuck[0].runaway);
   EXPECT_LE(stuck[0].offsets.size(), 27u);
+}
+
+// A network that scribbles: huge variances and the pen never lifts, so pen-down jumps of over 4
+// x-heights come at once. The guard must catch it and the higher bias of a retry (variances shrink
+// by exp(-bias)) must give a line that is not a scribble.
+TEST(Sampler, RunawayGuardRetryWithHigherBiasGivesAUsableLine) {
+  const ModelInfo info = tiny_info();
+  ModelFile model = initial_model(info, 1);
+  for (float& v : model.tensors.at("p/out_w").data) v = 0;  // outputs are the biases alone
+  std::vector<float>& out_b = model.tensors.at("p/out_b").data;
+  const size_t m = 4;
+  std::fill(out_b.begin(), out_b.end(), 0.0f);
+  out_b[0] = -20;                                              // pen down
+  for (size_t j = 0; j < m; ++j) out_b[1 + 3 * m + j] = 2.5f;  // log sigma x
+  for (size_t j = 0; j < m; ++j) out_b[1 + 4 * m + j] = 2.5f;  // log sigma y
+  for (int j = 0; j < 3; ++j) model.tensors.at("p/win_b").data[size_t(6 + j)] = -1.0f;
+  const Sampler sampler(model, "<scribbler>");
+  SampleOptions o;
+  o.bias = 0;
+  o.max_retries = 4;
+  const auto out = sampler.sample({"abcab", "cc"}, o);
+  for (const auto& l : out) {
+    EXPECT_FALSE(l.runaway);
+    EXPECT_GE(l.retries, 1);
+    EXPECT_DOUBLE_EQ(l.bias, l.retries * o.retry_bias_step);
+    for (size_t t = 1; t < l.offsets.size(); ++t)
+      EXPECT_LE(std::hypot(l.offsets[t][0], l.offsets[t][1]), 4.0f);
+  }
+  // Without retries the same line is reported as a runaway, cut short, never as good ink.
+  o.max_retries = 0;
+  const auto raw = sampler.sample({"abcab"}, o);
+  EXPECT_TRUE(raw[0].runaway);
+  EXPECT_EQ(raw[0].retries, 0);
 }
 
 TEST(Sampler, PrimingIsReadBeforeWriting) {
