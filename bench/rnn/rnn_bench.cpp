@@ -3,12 +3,11 @@
 // next to the font engine on the same sentences. Fixed rendering as bench/legibility: black 2 px
 // lines, 40 px line height (3 x-heights), rsvg-convert, `tesseract --psm 13`.
 //   rnn_bench [--model FILE] [--out DIR] [--sentences N] [--biases 0.25,0.75,1.5] [--style S]
-//             [--figures DIR] [--no-ocr]
+//             [--figures DIR] [--threads 2] [--runs 3] [--runaway-lines 150] [--no-ocr]
 #include <sys/stat.h>
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -17,6 +16,7 @@
 
 #include "cer.h"
 #include "ink/ink_svg.h"
+#include "rnn_speed.h"
 #include "sentences.h"
 #include "synth/rnn/model_file.h"
 #include "synth/rnn/rnn_engine.h"
@@ -34,8 +34,6 @@ using legibility::kSentences;
 using legibility::kStrokePx;
 const std::string kLine75 =
     "The quick brown fox jumps over the lazy dog while five boxing wizards jump.";
-
-using Clock = std::chrono::steady_clock;
 
 std::string run(const std::string& cmd) {
   std::string out;
@@ -101,10 +99,6 @@ std::vector<double> parse_list(const std::string& s) {
   return out;
 }
 
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
 // Lines stacked as a page figure, `gap` x-heights apart.
 void save_figure(const std::vector<ink::Ink>& lines, const std::vector<std::string>& labels,
                  double x_height_mm, const std::string& path) {
@@ -125,7 +119,9 @@ void save_figure(const std::vector<ink::Ink>& lines, const std::vector<std::stri
 int main(int argc, char** argv) {
   std::string model = synth::rnn::default_model_path(), out = "/tmp/rnn-bench", figures, style;
   std::vector<double> biases = {0.25, 0.75, 1.5};
-  size_t sentences = 12;
+  size_t sentences = 15;
+  size_t runaway_lines = 150;
+  int threads = 2, runs = 3;
   bool do_ocr = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -145,11 +141,18 @@ int main(int argc, char** argv) {
       style = next();
     else if (a == "--figures")
       figures = next();
+    else if (a == "--threads")
+      threads = std::stoi(next());
+    else if (a == "--runaway-lines")
+      runaway_lines = std::stoul(next());
+    else if (a == "--runs")
+      runs = std::stoi(next());
     else if (a == "--no-ocr")
       do_ocr = false;
     else {
       std::cerr << "usage: rnn_bench [--model FILE] [--out DIR] [--sentences N] [--biases a,b,c] "
-                   "[--style S] [--figures DIR] [--no-ocr]\n";
+                   "[--style S] [--figures DIR] [--threads T] [--runs R] [--runaway-lines N] "
+                   "[--no-ocr]\n";
       return 2;
     }
   }
@@ -168,45 +171,34 @@ int main(int argc, char** argv) {
     const std::vector<std::string> texts(kSentences.begin(),
                                          kSentences.begin() + std::ptrdiff_t(sentences));
 
-    // Speed: one 75-character line on one thread (best of 3), and a page of 30 lines.
-    synth::rnn::SampleOptions so;
-    double best = 1e9;
-    for (int r = 0; r < 3; ++r) {
-      so.seed = uint64_t(r + 1);
-      const auto t = Clock::now();
-      sampler.sample({kLine75}, so, prime);
-      best = std::min(best, seconds_since(t));
-    }
+    // Speed: one 75-character line on one thread, and a page of 30 lines, each the best of
+    // `runs`, interleaved with the previous sampler.
     std::vector<std::string> page;
-    size_t page_chars = 0;
-    for (size_t i = 0; i < 30; ++i) {
-      page.push_back(kSentences[i % kSentences.size()]);
-      page_chars += page.back().size();
-    }
-    auto engine = synth::rnn::make_rnn_engine(model, 2);
-    synth::Options eo;
-    eo.style = style;
-    auto t = Clock::now();
-    engine->write_lines(page, eo);
-    const double page_s = seconds_since(t);
-    std::cout << std::fixed << std::setprecision(2) << "\n| sampling | time | ms per character |\n"
-              << "|---|---:|---:|\n| one 75-character line, 1 thread | " << best * 1000 << " ms | "
-              << best * 1000 / double(kLine75.size()) << " |\n| 30 lines (" << page_chars
-              << " characters), 2 threads | " << page_s * 1000 << " ms | "
-              << page_s * 1000 / double(page_chars) << " |\n";
+    for (size_t i = 0; i < 30; ++i) page.push_back(kSentences[i % kSentences.size()]);
+    const rnn_bench::BaselineSampler previous(file, model);
+    const rnn_bench::SpeedReport speed =
+        rnn_bench::measure_speed(sampler, previous, page, kLine75, prime, threads, runs);
+    rnn_bench::print_speed(std::cout, speed);
+    auto engine = synth::rnn::make_rnn_engine(model, threads);
+    synth::rnn::SampleOptions so;
+    so.threads = threads;
 
-    // Runaway share per bias over the page's 30 lines.
-    std::cout << "\n| bias | lines retried | runaway after retries |\n|---:|---:|---:|\n";
+    // Runaway share per bias: the sentences again and again, each line its own random stream.
+    std::vector<std::string> many;
+    for (size_t i = 0; i < runaway_lines; ++i) many.push_back(kSentences[i % kSentences.size()]);
+    std::cout
+        << "\n| bias | lines | lines retried | runaway after retries |\n|---:|---:|---:|---:|\n";
     for (double b : biases) {
       so.bias = b;
       so.seed = 7;
-      const auto lines = sampler.sample(page, so, prime);
+      const auto lines = sampler.sample(many, so, prime);
       size_t retried = 0, runaway = 0;
       for (const auto& l : lines) {
         retried += l.retries > 0;
         runaway += l.runaway;
       }
-      std::cout << "| " << b << " | " << 100.0 * double(retried) / double(lines.size()) << " % | "
+      std::cout << "| " << b << " | " << lines.size() << " | "
+                << 100.0 * double(retried) / double(lines.size()) << " % | "
                 << 100.0 * double(runaway) / double(lines.size()) << " % |\n";
     }
 
