@@ -99,13 +99,13 @@ std::vector<double> parse_list(const std::string& s) {
   return out;
 }
 
-// Lines stacked as a page figure, `gap` x-heights apart.
+// Lines stacked as a page figure, four x-heights apart (the network's lines wander a little).
 void save_figure(const std::vector<ink::Ink>& lines, const std::vector<std::string>& labels,
                  double x_height_mm, const std::string& path) {
   std::vector<ink::Ink> placed = lines;
   std::vector<ink::SvgLayer> layers;
   for (size_t i = 0; i < placed.size(); ++i) {
-    ink::translate(placed[i], 0, double(i + 1) * 3.2 * x_height_mm);
+    ink::translate(placed[i], 0, double(i + 1) * 4.0 * x_height_mm);
   }
   for (const ink::Ink& l : placed) layers.push_back({&l, "#1a1a6e", 0.35, 1.0});
   (void)labels;
@@ -179,6 +179,7 @@ int main(int argc, char** argv) {
     const rnn_bench::SpeedReport speed =
         rnn_bench::measure_speed(sampler, previous, page, kLine75, prime, threads, runs);
     rnn_bench::print_speed(std::cout, speed);
+    std::cout << std::defaultfloat << std::setprecision(3);
     auto engine = synth::rnn::make_rnn_engine(model, threads);
     synth::rnn::SampleOptions so;
     so.threads = threads;
