@@ -1,5 +1,7 @@
 #include "shaping_bench.h"
 
+#include <iterator>
+
 #include "ink/deviation.h"
 #include "machine/transform.h"
 #include "pages.h"
@@ -29,11 +31,10 @@ json run_shaping(const machine::Profile& profile, const ShapingBenchOptions& opt
     std::string name, shaping;
     const machine::Profile* profile;
   };
-  const Variant variants[] = {{"none", "none", &profile},
-                              {"simplify", "simplify", &profile},
-                              {"order", "order", &profile},
-                              {"simplify+order", "all", &profile},
-                              {"simplify+order+low lift", "all", &low}};
+  const Variant variants[] = {
+      {"none", "none", &profile},   {"simplify", "simplify", &profile},
+      {"order", "order", &profile}, {"simplify+order", "all", &profile},
+      {"low lift", "none", &low},   {"simplify+order+low lift", "all", &low}};
   json j;
   j["benchmark"] = "shaping";
   j["low_lift_up_z_mm"] = low.pen.up_z_mm;
@@ -42,6 +43,12 @@ json run_shaping(const machine::Profile& profile, const ShapingBenchOptions& opt
     const Shaping s = shaping_from_name(v.shaping, *v.profile);
     const ink::Ink shaped_page = apply_shaping(page, s, {}, pitch);
     const PageTiming t = time_page(shaped_page, *v.profile);
+    // The paper's stop-and-go on the same shaped job, for the first and the last variant: the
+    // speed-up that shaping leaves to the planner (both get the same job).
+    const bool with_stop = &v == &variants[0] || &v == &variants[std::size(variants) - 1];
+    machine::Profile stop_profile = *v.profile;
+    stop_profile.firmware.planner = fw::PlannerMode::kStopAndGo;
+    const double stop_s = with_stop ? time_page(shaped_page, stop_profile).time_s : 0;
     const ink::Ink shaped_lines = apply_shaping(ten.ink, s, ten.stroke_line, pitch);
     VmRunOptions comp;
     comp.compensate_backlash = true;
@@ -49,16 +56,27 @@ json run_shaping(const machine::Profile& profile, const ShapingBenchOptions& opt
     const VmRun run = run_on_vm(job, *v.profile, comp);
     const ink::DeviationReport d = ink::measure_deviation(ten.ink, run.trace);
     if (v.name == "none") base_time = t.time_s;
-    j["variants"].push_back({{"name", v.name},
-                             {"page_time_s", t.time_s},
-                             {"page_time_ratio", base_time > 0 ? t.time_s / base_time : 1},
-                             {"lower_bound_s", t.lower_bound_s},
-                             {"ratio_to_lower_bound", t.time_s / t.lower_bound_s},
-                             {"moves", t.moves},
-                             {"travel_mm", t.travel_mm},
-                             {"underruns", t.underruns},
-                             {"compensated_max_deviation_mm", d.max_mm},
-                             {"compensated_p99_deviation_mm", d.p99_mm}});
+    json row = {{"name", v.name},
+                {"pen_up_z_mm", v.profile->pen.up_z_mm},
+                {"page_time_s", t.time_s},
+                {"page_time_ratio", base_time > 0 ? t.time_s / base_time : 1},
+                {"lower_bound_s", t.lower_bound_s},
+                {"ratio_to_lower_bound", t.time_s / t.lower_bound_s},
+                {"moves", t.moves},
+                {"travel_mm", t.travel_mm},
+                {"underruns", t.underruns},
+                {"compensated_max_deviation_mm", d.max_mm},
+                {"compensated_p99_deviation_mm", d.p99_mm},
+                {"page_strokes", shaped_page.strokes.size()},
+                {"page_drawn_strokes", t.trace.strokes.size()},
+                {"lines_drawn_strokes", run.trace.strokes.size()},
+                {"lines_strokes", shaped_lines.strokes.size()},
+                {"min_travel_clearance_mm", t.min_travel_clearance_mm}};
+    if (with_stop) {
+      row["stop_and_go_page_time_s"] = stop_s;
+      row["speedup_vs_stop_and_go"] = t.time_s > 0 ? stop_s / t.time_s : 0;
+    }
+    j["variants"].push_back(row);
   }
   return j;
 }

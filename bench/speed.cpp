@@ -84,6 +84,7 @@ PageTiming time_page(const ink::Ink& page, const machine::Profile& profile) {
   const machine::JobSummary s = job.summary();
   t.pen_down_mm = s.pen_down_mm;
   t.travel_mm = s.travel_mm;
+  t.min_travel_clearance_mm = run.min_travel_clearance_mm;
   t.trace = run.trace;
   return t;
 }
@@ -126,6 +127,10 @@ json run_speed(const machine::Profile& profile, const SpeedOptions& options) {
   j["ratio_to_lower_bound"] = look.lower_bound_s > 0 ? look.time_s / look.lower_bound_s : 0;
   j["stop_and_go_ratio_to_lower_bound"] =
       look.lower_bound_s > 0 ? stop.time_s / look.lower_bound_s : 0;
+  j["pen_up_z_mm"] = profile.pen.up_z_mm;
+  j["drawn_strokes"] = look.trace.strokes.size();
+  j["min_travel_clearance_mm"] =
+      std::min(look.min_travel_clearance_mm, stop.min_travel_clearance_mm);
   j["underruns"] = look.underruns;
   j["stop_and_go_underruns"] = stop.underruns;
   j["targets"] = {{"speedup_ge_2", stop.time_s >= 2 * look.time_s},

@@ -30,6 +30,7 @@ struct PageTiming {
   double time_s = 0, lower_bound_s = 0, estimate_s = 0;
   size_t underruns = 0, moves = 0;
   double pen_down_mm = 0, travel_mm = 0;
+  double min_travel_clearance_mm = 0;  // closest pen-up travel came to the paper (VM)
   ink::Ink trace;
 };
 PageTiming time_page(const ink::Ink& page, const machine::Profile& profile);

@@ -27,6 +27,7 @@ struct BenchArgs {
   int repeats = 3;
   uint64_t seed = 1;
   double size = 2.5;
+  double pen_up_z = -1;  // < 0: the profile's pen.up_z_mm
 };
 
 void make_dir(const std::string& dir) {
@@ -79,17 +80,34 @@ void print_summary(const std::string& which, const nlohmann::json& j) {
     }
   } else if (which == "shaping") {
     for (const auto& v : j["variants"]) {
-      std::printf("%-26s page %7.1f s (%.3fx)  bound %.2fx  moves %6zu  max dev %.3f mm\n",
-                  v["name"].get<std::string>().c_str(), v["page_time_s"].get<double>(),
-                  v["page_time_ratio"].get<double>(), v["ratio_to_lower_bound"].get<double>(),
-                  v["moves"].get<size_t>(), v["compensated_max_deviation_mm"].get<double>());
+      std::printf(
+          "%-26s page %7.1f s (%.3fx)  bound %.2fx  moves %6zu  travel %5.0f mm  max dev %.3f "
+          "mm\n",
+          v["name"].get<std::string>().c_str(), v["page_time_s"].get<double>(),
+          v["page_time_ratio"].get<double>(), v["ratio_to_lower_bound"].get<double>(),
+          v["moves"].get<size_t>(), v["travel_mm"].get<double>(),
+          v["compensated_max_deviation_mm"].get<double>());
+      if (v.contains("speedup_vs_stop_and_go")) {
+        std::printf("%-26s stop-and-go on the same job %7.1f s: %.2fx\n", "",
+                    v["stop_and_go_page_time_s"].get<double>(),
+                    v["speedup_vs_stop_and_go"].get<double>());
+      }
     }
   }
 }
 
 int run_bench(const BenchArgs& a) {
-  const machine::Profile profile =
+  machine::Profile profile =
       a.profile_file.empty() ? machine::default_profile() : machine::load_profile(a.profile_file);
+  if (a.pen_up_z >= 0) {
+    // The same check as a profile's: the pen must travel clear of the paper at the screws.
+    if (a.pen_up_z >= profile.pen.contact_z_mm) {
+      throw std::invalid_argument("--pen-up-z " + std::to_string(a.pen_up_z) +
+                                  " mm: must be above the contact height " +
+                                  std::to_string(profile.pen.contact_z_mm) + " mm (smaller Z)");
+    }
+    profile.pen.up_z_mm = a.pen_up_z;
+  }
   make_dir(a.out_dir);
   synth::Options so;
   so.seed = a.seed;
@@ -170,6 +188,9 @@ const app::CommandRegistration kBench{app::Command{
       sub.add_option("--size", a->size, "x-height in mm")
           ->capture_default_str()
           ->check(CLI::Range(0.5, 20.0));
+      sub.add_option("--pen-up-z", a->pen_up_z,
+                     "pen-up Z in mm instead of the profile's pen.up_z_mm (a lower pen lift)")
+          ->check(CLI::Range(0.0, 100.0));
       sub.add_flag("--tiny", a->tiny, "one short line instead of a page (a quick check)");
       return [a] { return run_bench(*a); };
     }}};
