@@ -1,5 +1,6 @@
 # The link to the firmware: serial ports and the flow-controlled streamer (docs/protocol.md).
-add_library(penscript_link protocol.cpp posix_io.cpp serial_port.cpp streamer.cpp)
+add_library(penscript_link protocol.cpp posix_io.cpp serial_port.cpp streamer.cpp
+            job_run.cpp)
 target_include_directories(penscript_link PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(penscript_link PUBLIC penscript_machine PRIVATE penscript_warnings)
 

@@ -1,7 +1,10 @@
 // Streams a job to the firmware over any Transport, with the protocol's flow control: a MOVE goes
 // out only while the firmware's last reported FREE, less the commands sent but not yet
 // acknowledged, leaves room; the queue is refilled as soon as there is room, so it does not run
-// dry.
+// dry. Every queued command of a job goes out numbered and checksummed (the integrity layer of
+// docs/protocol.md): the firmware runs each number at most once and in order, and the streamer
+// resends from the number it asks for, so a damaged, lost or doubled byte neither skips nor
+// repeats a move (job_run.cpp says how). Commands a person types (command()) stay plain lines.
 #pragma once
 #include <atomic>
 #include <deque>
@@ -25,9 +28,12 @@ struct StreamOptions {
   double status_probe_s = 1.0;   // no banner this long: send STATUS (a running device is silent)
   double reply_timeout_s = 5.0;  // an immediate command's reply
   double quiet_probe_s = 5.0;    // nothing heard this long while moving: ask STATUS, is it alive?
-  double stop_timeout_s = 120.0;    // stopping and lifting the pen after an error or Ctrl-C
-  bool home = true;                 // HOME before the first move
-  int32_t pen_up_z = 0;             // Z target (steps) of the safe stop's pen lift
+  double stop_timeout_s = 120.0;  // stopping and lifting the pen after an error or Ctrl-C
+  bool home = true;               // HOME before the first move
+  int32_t pen_up_z = 0;           // Z target (steps) of the safe stop's pen lift
+  double ack_timeout_s = 1.0;     // a numbered line unanswered this long: find where it stands
+  double resync_timeout_s = 1.0;  // a resync's probes unanswered this long: probe again
+  int max_resyncs = 16;  // resyncs in a row that hear nothing, or no RESEND, before giving up
   std::vector<double> move_time_s;  // estimated time of each move (machine/job_time.h), for the ETA
   // Called once per event per move index of the job being run, each move's events in the order
   // kSent, kAccepted, kDone and the moves in job order (a resent line is not sent again as far as
@@ -56,6 +62,9 @@ struct StreamResult {
   size_t max_in_flight = 0;  // most queued commands sent and not finished at once
   bool pen_lifted = false;   // a safe stop ended with the pen-up move done
   std::string message;       // what went wrong, for anything but kDone
+  size_t resends = 0;        // numbered lines sent again (after the firmware asked, or a timeout)
+  size_t resyncs = 0;        // times the streamer asked the firmware where numbering stands
+  size_t garbled = 0;        // replies that came damaged (not exactly a message) and were ignored
 };
 
 // What the machine said when the streamer connected.
@@ -90,15 +99,10 @@ class Streamer {
   std::vector<Message> command(const std::string& line) { return immediate(line); }
 
  private:
-  enum class Sent { kMove, kHome, kImmediate, kStop, kLift };
-  struct Pending {
-    Sent what;
-    long move = -1;  // index into the job for kMove
-    std::string line;
-  };
+  class Run;  // one job on the link (job_run.cpp)
 
   bool next_line(double timeout_s, std::string& line);
-  void send(const std::string& line, Sent what, long move);
+  void send(const std::string& line);  // a plain line that waits for its reply
   // Sends an immediate command and returns the lines before its OK; throws LinkError on
   // ERR/timeout.
   std::vector<Message> immediate(const std::string& command);
@@ -108,7 +112,7 @@ class Streamer {
   StreamOptions options_;
   MachineInfo info_;
   std::string buffer_;
-  std::deque<Pending> pending_;  // sent, waiting for the final reply, in order
+  std::deque<std::string> pending_;  // plain lines sent, waiting for their reply, in order
   std::atomic<bool> pause_wanted_{false};
 };
 

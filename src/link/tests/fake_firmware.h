@@ -1,8 +1,11 @@
 // A stand-in for the firmware behind a Transport, in simulated time, answering as docs/protocol.md
 // says: a queue of `capacity` commands, each MOVE taking `move_s` seconds, HOME `home_s`; lines
-// reach it `latency_s` after they are written and replies come back as late. It records what a
-// streamer must never do (send a queued command into a full queue).
+// reach it `latency_s` after they are written and replies come back as late; numbered lines
+// (N<n> ...*<checksum>) are checked as the firmware does. It records what a streamer must never do
+// (send a queued command into a full queue). The real firmware's own behaviour under faults is
+// tested on the virtual machine (src/link/tests/fault_test.cpp).
 #pragma once
+#include <cctype>
 #include <deque>
 #include <sstream>
 #include <string>
@@ -109,6 +112,8 @@ class FakeFirmware : public link::Transport {
         queue_.clear();
         inbox_.clear();
         received_at_reset = received.size();
+        expected_line_ = 1;
+        last_line_ = 0;
         emit("READY PENSCRIPT 0.1.0-fake QUEUE:" + std::to_string(capacity));
       }
       if (close_after_moves >= 0 && moves_finished == close_after_moves && !q.home) {
@@ -118,22 +123,57 @@ class FakeFirmware : public link::Transport {
     }
   }
 
-  void handle(const std::string& line) {
+  // The integrity layer, as firmware/core: false when the line was refused (already answered).
+  bool open_envelope(std::string& line, long& number) {
+    number = -1;
+    if (line.size() < 2 || line[0] != 'N' || !isdigit(static_cast<unsigned char>(line[1])))
+      return true;
+    const size_t star = line.find('*'), space = line.find(' ');
+    unsigned x = 0;
+    for (size_t i = 0; i < star && i < line.size(); ++i) x ^= static_cast<unsigned char>(line[i]);
+    if (star == std::string::npos || line.substr(star + 1) != std::to_string(x)) {
+      emit("ERR 13 bad checksum RESEND:" + std::to_string(expected_line_));
+      return false;
+    }
+    number = std::stol(line.substr(1, space - 1));
+    if (last_line_ != 0 && number == last_line_) {
+      for (const std::string& r : last_reply_) emit(r);
+      return false;
+    }
+    if (number != expected_line_) {
+      emit("ERR 14 bad line number RESEND:" + std::to_string(expected_line_));
+      return false;
+    }
+    line = line.substr(space + 1, star - space - 1);
+    return true;
+  }
+
+  void reply(long number, std::vector<std::string> lines) {
+    for (const std::string& r : lines) emit(r);
+    if (number < 0) return;
+    last_line_ = number;
+    expected_line_ = number + 1;
+    last_reply_ = std::move(lines);
+  }
+
+  void handle(std::string line) {
+    long number = -1;
+    if (!open_envelope(line, number)) return;
     received.push_back(line);
     std::istringstream in(line);
     std::string cmd;
     in >> cmd;
     if (cmd == "STATUS") {
-      emit("STATUS " + std::string(queue_.empty() ? "IDLE" : "MOVING") + " X:0 Y:0 Z:" +
-           std::to_string(z) + " FREE:" + std::to_string(free_slots()) + " HOMED:1");
-      emit("OK FREE:" + std::to_string(free_slots()));
-      return;
+      return reply(number, {"STATUS " + std::string(queue_.empty() ? "IDLE" : "MOVING") +
+                                " X:0 Y:0 Z:" + std::to_string(z) +
+                                " FREE:" + std::to_string(free_slots()) + " HOMED:1",
+                            "OK FREE:" + std::to_string(free_slots())});
     }
     if (cmd == "LIMITS") {
-      emit("LIMITS X:" + std::to_string(limit_x) +
-           " Y:1048576 Z:1048576 RATE:1150 ACCEL:3400 QUEUE:" + std::to_string(capacity));
-      emit("OK FREE:" + std::to_string(free_slots()));
-      return;
+      return reply(number, {"LIMITS X:" + std::to_string(limit_x) +
+                                " Y:1048576 Z:1048576 RATE:1150 ACCEL:3400 QUEUE:" +
+                                std::to_string(capacity),
+                            "OK FREE:" + std::to_string(free_slots())});
     }
     if (cmd == "STOP") {
       queue_.clear();
@@ -142,23 +182,23 @@ class FakeFirmware : public link::Transport {
       return;
     }
     if (cmd != "MOVE" && cmd != "HOME") {
-      emit("ERR 1 UNKNOWN_COMMAND " + cmd);
+      emit("ERR 3 unknown command");
       return;
     }
     if (alarmed_ && cmd != "HOME") {
-      emit("ERR 9 ALARM only HOME is accepted");
+      emit("ERR 12 alarm, send HOME");
       return;
     }
     if (free_slots() <= 0) {
       ++overflows;
-      emit("ERR 5 QUEUE_FULL");
+      emit("ERR 9 queue full");
       return;
     }
     long target_z = -1;
     if (cmd == "MOVE") {
       ++moves_received_;
       if (moves_received_ == refuse_move) {
-        emit("ERR 7 OUT_OF_RANGE target outside the travel");
+        emit("ERR 11 target out of range");
         return;
       }
       for (std::string tok; in >> tok;) {
@@ -167,14 +207,17 @@ class FakeFirmware : public link::Transport {
     } else {
       target_z = 0;
     }
-    queue_.push_back({++next_id_, cmd == "HOME", target_z});
+    next_id_ = number >= 0 ? number : next_id_ + 1;
+    queue_.push_back({next_id_, cmd == "HOME", target_z});
     max_queued = std::max<long>(max_queued, static_cast<long>(queue_.size()));
-    emit("OK ID:" + std::to_string(next_id_) + " FREE:" + std::to_string(free_slots()));
+    reply(number, {"OK ID:" + std::to_string(next_id_) + " FREE:" + std::to_string(free_slots())});
   }
 
   double now_ = 0, busy_until_ = -1;
   bool started_ = false, alarmed_ = false, closed_ = false;
   long next_id_ = 0, moves_received_ = 0;
+  long expected_line_ = 1, last_line_ = 0;
+  std::vector<std::string> last_reply_;
   std::string partial_;
   std::deque<Timed> inbox_, outbox_;
   std::deque<Queued> queue_;

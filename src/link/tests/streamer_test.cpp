@@ -89,7 +89,7 @@ TEST(Streamer, StopsOnErrShowingTheCommandAndLiftsThePen) {
   streamer.connect();
   StreamResult r = streamer.run(job, nullptr);
   EXPECT_EQ(r.outcome, StreamResult::Outcome::kRefused);
-  EXPECT_NE(r.message.find("ERR 7 OUT_OF_RANGE"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("ERR 11 target out of range"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find(link::move_line(job.moves[39]).substr(0, 10)), std::string::npos)
       << r.message;
   EXPECT_NE(r.message.find("move 40 of"), std::string::npos) << r.message;
