@@ -6,6 +6,16 @@ foreach(sub legibility rnn)
   endif()
 endforeach()
 
+# Streaming under injected faults (issue 10): the link and the VM only, for the fault tests too.
+if(TARGET penscript_vm AND TARGET penscript_link)
+  add_library(penscript_bench_faults faults.cpp stroke_match.cpp)
+  target_include_directories(penscript_bench_faults PUBLIC ${PROJECT_SOURCE_DIR}/src
+                                                           ${PROJECT_SOURCE_DIR})
+  target_link_libraries(penscript_bench_faults
+    PUBLIC penscript_ink penscript_vm penscript_link penscript_machine nlohmann_json::nlohmann_json
+    PRIVATE penscript_warnings)
+endif()
+
 # The benchmarks run the virtual machine; the deviation measure is ink's (src/ink/deviation.h).
 if(TARGET penscript_vm AND TARGET penscript_link AND TARGET penscript_text AND TARGET penscript_synth)
   add_library(penscript_bench_lib vm_run.cpp pages.cpp svg_canvas.cpp shaping.cpp precision.cpp
@@ -13,11 +23,15 @@ if(TARGET penscript_vm AND TARGET penscript_link AND TARGET penscript_text AND T
   target_include_directories(penscript_bench_lib PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
   target_link_libraries(penscript_bench_lib
     PUBLIC penscript_ink penscript_vm penscript_link penscript_text penscript_synth
-           penscript_machine nlohmann_json::nlohmann_json
+           penscript_machine penscript_bench_faults nlohmann_json::nlohmann_json
     PRIVATE penscript_warnings)
 endif()
 
 if(BUILD_TESTING)
+  if(TARGET penscript_bench_faults)
+    penscript_test(fault_tests SOURCES tests/faults_test.cpp tests/stroke_match_test.cpp
+                   LIBS penscript_bench_faults)
+  endif()
   if(TARGET penscript_bench_lib)
     penscript_test(bench_tests SOURCES tests/backlash_test.cpp tests/vm_run_test.cpp
                    LIBS penscript_bench_lib)
