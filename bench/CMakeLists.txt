@@ -14,6 +14,8 @@ if(TARGET penscript_vm AND TARGET penscript_link)
   target_link_libraries(penscript_bench_faults
     PUBLIC penscript_ink penscript_vm penscript_link penscript_machine nlohmann_json::nlohmann_json
     PRIVATE penscript_warnings)
+  add_executable(faults_bench faults_main.cpp)
+  target_link_libraries(faults_bench PRIVATE penscript_bench_faults penscript_warnings)
 endif()
 
 # The benchmarks run the virtual machine; the deviation measure is ink's (src/ink/deviation.h).

@@ -38,8 +38,8 @@ FaultRun run_with_faults(const machine::Job& job, const machine::Profile& profil
 
 struct FaultsBenchOptions {
   std::vector<double> rates = {0.001, 0.003, 0.01};
-  int seeds = 5;  // runs per kind and rate, seeds 1..seeds
-  int strokes = 24;
+  int seeds = 1;  // runs per kind and rate, seeds 1..seeds
+  int strokes = 6;
   double tolerance_mm = 0.05;
 };
 nlohmann::json run_faults_bench(const machine::Profile& profile, const FaultsBenchOptions& options);
