@@ -65,7 +65,11 @@ Store::Store(const std::string& path) {
       "CREATE TABLE IF NOT EXISTS samples(id INTEGER PRIMARY KEY AUTOINCREMENT,"
       " style TEXT NOT NULL, text TEXT NOT NULL, ink TEXT NOT NULL,"
       " created TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ','now')));"
-      "CREATE INDEX IF NOT EXISTS samples_by_style ON samples(style);");
+      "CREATE INDEX IF NOT EXISTS samples_by_style ON samples(style);"
+      "CREATE TABLE IF NOT EXISTS drawings(id INTEGER PRIMARY KEY AUTOINCREMENT,"
+      " name TEXT NOT NULL, kind TEXT NOT NULL, options TEXT NOT NULL, summary TEXT NOT NULL,"
+      " content TEXT NOT NULL,"
+      " created TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ','now')));");
 }
 
 Store::~Store() {
@@ -160,6 +164,42 @@ std::vector<std::string> Store::styles() {
 bool Store::delete_sample(int64_t id) {
   std::lock_guard<std::mutex> lock(mutex_);
   Statement s(db_, "DELETE FROM samples WHERE id = ?");
+  s.bind(1, id).step();
+  return sqlite3_changes(db_) > 0;
+}
+
+int64_t Store::add_drawing(const DrawingRecord& d) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement s(db_,
+              "INSERT INTO drawings(name, kind, options, summary, content) VALUES(?, ?, ?, ?, ?)");
+  s.bind(1, d.name).bind(2, d.kind).bind(3, d.options_json).bind(4, d.summary_json);
+  s.bind(5, d.content).step();
+  return sqlite3_last_insert_rowid(db_);
+}
+
+std::optional<DrawingRecord> Store::drawing(int64_t id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement s(
+      db_, "SELECT id, name, kind, options, summary, content, created FROM drawings WHERE id = ?");
+  s.bind(1, id);
+  if (!s.step()) return std::nullopt;
+  return DrawingRecord{s.integer(0), s.text(1), s.text(2), s.text(3),
+                       s.text(4),    s.text(5), s.text(6)};
+}
+
+std::vector<DrawingRecord> Store::drawings() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement s(db_, "SELECT id, name, kind, options, summary, created FROM drawings ORDER BY id");
+  std::vector<DrawingRecord> out;
+  while (s.step()) {
+    out.push_back({s.integer(0), s.text(1), s.text(2), s.text(3), s.text(4), "", s.text(5)});
+  }
+  return out;
+}
+
+bool Store::delete_drawing(int64_t id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement s(db_, "DELETE FROM drawings WHERE id = ?");
   s.bind(1, id).step();
   return sqlite3_changes(db_) > 0;
 }

@@ -1,5 +1,6 @@
 // What the server keeps across restarts, in one SQLite file: settings (the machine profile the UI
-// edited, the page origin), jobs (what was asked, how far it got), and handwriting samples.
+// edited, the page origin), jobs (what was asked, how far it got), handwriting samples, and the
+// drawings uploaded for the Write page.
 #pragma once
 #include <cstdint>
 #include <mutex>
@@ -34,6 +35,16 @@ struct SampleRecord {
   std::string created;
 };
 
+struct DrawingRecord {
+  int64_t id = 0;
+  std::string name;          // the uploaded file's name
+  std::string kind;          // "svg" or "gcode"
+  std::string options_json;  // how it was read (G-code's Y direction, ...), to read it again
+  std::string summary_json;  // size, strokes, notes: for the list without reading it again
+  std::string content;       // the file itself (empty in drawings())
+  std::string created;
+};
+
 class Store {
  public:
   explicit Store(const std::string& path);  // ":memory:" for tests; throws StoreError
@@ -55,6 +66,11 @@ class Store {
   std::vector<SampleRecord> samples(const std::string& style);
   std::vector<std::string> styles();
   bool delete_sample(int64_t id);
+
+  int64_t add_drawing(const DrawingRecord& drawing);  // id and created are ignored
+  std::optional<DrawingRecord> drawing(int64_t id);
+  std::vector<DrawingRecord> drawings();  // oldest first, without their content
+  bool delete_drawing(int64_t id);
 
  private:
   void exec(const char* sql);

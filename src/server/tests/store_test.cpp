@@ -36,6 +36,41 @@ TEST(Store, SettingsJobsAndSamplesSurviveReopening) {
   std::filesystem::remove(path);
 }
 
+TEST(Store, DrawingsSurviveReopeningAndTheListLeavesTheirContentOut) {
+  auto path = std::filesystem::temp_directory_path() /
+              ("penscript-store-drawings-" + std::to_string(::getpid()) + ".db");
+  std::filesystem::remove(path);
+  int64_t id = 0;
+  {
+    server::Store s(path.string());
+    server::DrawingRecord d;
+    d.name = "signature.svg";
+    d.kind = "svg";
+    d.options_json = "{}";
+    d.summary_json = R"({"strokes":3})";
+    d.content = "<svg/>";
+    id = s.add_drawing(d);
+    d.name = "other.gcode";
+    s.add_drawing(d);
+  }
+  server::Store s(path.string());
+  auto d = s.drawing(id);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->name, "signature.svg");
+  EXPECT_EQ(d->content, "<svg/>");
+  EXPECT_EQ(d->summary_json, R"({"strokes":3})");
+  auto all = s.drawings();
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(all[0].id, id);
+  EXPECT_EQ(all[1].name, "other.gcode");
+  EXPECT_TRUE(all[0].content.empty());
+  EXPECT_TRUE(s.delete_drawing(id));
+  EXPECT_FALSE(s.delete_drawing(id));
+  EXPECT_FALSE(s.drawing(id).has_value());
+  EXPECT_EQ(s.drawings().size(), 1u);
+  std::filesystem::remove(path);
+}
+
 TEST(Store, RefusesAFileItCannotOpen) {
   EXPECT_THROW(server::Store("/nonexistent-dir/x/y.db"), server::StoreError);
 }
