@@ -28,6 +28,24 @@ Drawing::Kind drawing_kind(const std::string& path, const std::string& content) 
   return i < content.size() && content[i] == '<' ? Drawing::Kind::kSvg : Drawing::Kind::kGcode;
 }
 
+Drawing read_drawing(const std::string& content, Drawing::Kind kind,
+                     const DrawingOptions& options) {
+  Drawing d;
+  d.kind = kind;
+  if (kind == Drawing::Kind::kSvg) {
+    SvgReading r = read_svg(content, options.svg);
+    d.ink = std::move(r.ink);
+    d.width_mm = r.width_mm;
+    d.height_mm = r.height_mm;
+    d.notes = std::move(r.notes);
+  } else {
+    GcodeReading r = read_gcode(content, options.gcode);
+    d.ink = std::move(r.ink);
+    d.notes = std::move(r.warnings);
+  }
+  return d;
+}
+
 Drawing load_drawing(const std::string& path, const DrawingOptions& options) {
   std::string head;
   {

@@ -24,6 +24,10 @@ struct Drawing {
 };
 
 Drawing::Kind drawing_kind(const std::string& path, const std::string& content);
+// A drawing already in memory (an upload): throws SvgError or GcodeError, the message without a
+// file name.
+Drawing read_drawing(const std::string& content, Drawing::Kind kind,
+                     const DrawingOptions& options = {});
 // Throws SvgError or GcodeError with the path in the message.
 Drawing load_drawing(const std::string& path, const DrawingOptions& options = {});
 
