@@ -9,10 +9,10 @@ target_link_libraries(penscript_server_base PUBLIC SQLite::SQLite3 penscript_mac
                                             PRIVATE penscript_warnings)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/session.cpp)
-  add_library(penscript_server server.cpp session.cpp)
+  add_library(penscript_server server.cpp session.cpp drawing_library.cpp drawing_pages.cpp)
   target_link_libraries(penscript_server PUBLIC penscript_server_base PkgConfig::HTTPLIB
                         nlohmann_json::nlohmann_json penscript_link penscript_vm penscript_text
-                        penscript_synth PRIVATE penscript_warnings)
+                        penscript_synth penscript_plot PRIVATE penscript_warnings)
 endif()
 
 if(BUILD_TESTING)
@@ -20,6 +20,7 @@ if(BUILD_TESTING)
                  tests/z_fit_test.cpp LIBS penscript_server_base)
   if(TARGET penscript_server)
     penscript_test(server_api_tests SOURCES tests/api_test.cpp LIBS penscript_server)
+    penscript_test(server_drawing_tests SOURCES tests/drawing_api_test.cpp LIBS penscript_server)
   endif()
 endif()
 
@@ -32,5 +33,13 @@ if(BUILD_TESTING AND PENSCRIPT_NODE AND TARGET penscript_server
                                    ${PROJECT_SOURCE_DIR}/tests/browser/ui.test.mjs
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(browser_ui PROPERTIES TIMEOUT 300 ENVIRONMENT
+                       "PENSCRIPT_BIN=${PROJECT_BINARY_DIR}/penscript;PENSCRIPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
+if(BUILD_TESTING AND PENSCRIPT_NODE AND TARGET penscript_server
+   AND EXISTS ${PROJECT_SOURCE_DIR}/tests/browser/drawings.test.mjs)
+  add_test(NAME browser_drawings COMMAND ${PENSCRIPT_NODE} --test
+                                         ${PROJECT_SOURCE_DIR}/tests/browser/drawings.test.mjs
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(browser_drawings PROPERTIES TIMEOUT 300 ENVIRONMENT
                        "PENSCRIPT_BIN=${PROJECT_BINARY_DIR}/penscript;PENSCRIPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()

@@ -2,6 +2,7 @@
 
 #include <httplib.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -9,6 +10,7 @@
 #include <thread>
 
 #include "api_error.h"
+#include "drawing_library.h"
 #include "event_hub.h"
 #include "machine/profile.h"
 #include "session.h"
@@ -30,6 +32,13 @@ struct Server::Impl {
 
   void routes();
   void serve_static(const httplib::Request& req, httplib::Response& res);
+  // An upload carries a whole drawing, JSON-escaped; every other request stays small. httplib
+  // refuses bodies over the larger limit as it reads them; the handlers refuse the rest.
+  size_t upload_body_limit() const { return 2 * options.max_drawing_bytes + (64u << 10); }
+  size_t body_limit(const std::string& path) const {
+    return path == "/api/drawings" ? std::max(options.max_body_bytes, upload_body_limit())
+                                   : options.max_body_bytes;
+  }
 };
 
 namespace {
@@ -39,8 +48,10 @@ void send_json(httplib::Response& res, const json& body, int status = 200) {
   res.set_content(body.dump(), "application/json");
 }
 
-void send_error(httplib::Response& res, int status, const std::string& message) {
-  send_json(res, {{"error", message}}, status);
+void send_error(httplib::Response& res, int status, const std::string& message, int line = 0) {
+  json body = {{"error", message}};
+  if (line > 0) body["line"] = line;
+  send_json(res, body, status);
 }
 
 json parse_body(const httplib::Request& req) {
@@ -91,17 +102,24 @@ void Server::Impl::routes() {
         send_error(res, 403, "requests from other web sites may not drive the machine");
         return httplib::Server::HandlerResponse::Handled;
       }
+      // This runs before the body is read, so the headers say whether there is one and how big.
+      const uint64_t length = req.get_header_value<uint64_t>("Content-Length");
+      const bool has_body = length > 0 || req.has_header("Transfer-Encoding");
       const std::string type = req.get_header_value("Content-Type");
-      if (!req.body.empty() && type.rfind("application/json", 0) != 0) {
+      if (has_body && type.rfind("application/json", 0) != 0) {
         send_error(res, 415, "send the request as application/json");
         return httplib::Server::HandlerResponse::Handled;
       }
     }
     return httplib::Server::HandlerResponse::Unhandled;
   });
-  http.set_error_handler([](const httplib::Request&, httplib::Response& res) {
+  http.set_error_handler([this](const httplib::Request& req, httplib::Response& res) {
     if (res.body.empty()) {
       std::string what = res.status == 413 ? "the request is too large" : "request refused";
+      if (res.status == 413 && req.path == "/api/drawings") {
+        what = "the upload is too large: drawings may be at most " +
+               std::to_string(options.max_drawing_bytes) + " bytes";
+      }
       send_error(res, res.status, what);
     }
   });
@@ -110,7 +128,7 @@ void Server::Impl::routes() {
         try {
           std::rethrow_exception(ep);
         } catch (const ApiError& e) {
-          send_error(res, e.status, e.what());
+          send_error(res, e.status, e.what(), e.line);
         } catch (const std::invalid_argument& e) {
           send_error(res, 400, e.what());
         } catch (const std::exception& e) {
@@ -121,7 +139,8 @@ void Server::Impl::routes() {
       });
 
   auto post = [this](const char* path, std::function<json(const json&)> handler) {
-    http.Post(path, [handler](const httplib::Request& req, httplib::Response& res) {
+    http.Post(path, [this, handler](const httplib::Request& req, httplib::Response& res) {
+      if (req.body.size() > body_limit(req.path)) throw ApiError(413, "the request is too large");
       send_json(res, handler(parse_body(req)));
     });
   };
@@ -153,6 +172,12 @@ void Server::Impl::routes() {
     }
     return json{{"styles", styles}};
   });
+  get("/api/drawings", [this] { return session->drawings().list(); });
+  post("/api/drawings", [this](const json& b) { return session->drawings().upload(b); });
+  http.Delete(R"(/api/drawings/(\d{1,18}))",
+              [this](const httplib::Request& req, httplib::Response& res) {
+                send_json(res, session->drawings().remove(std::stoll(req.matches[1].str())));
+              });
   post("/api/preview", [this](const json& b) { return session->preview(b); });
   post("/api/write", [this](const json& b) { return session->write(b); });
   post("/api/job/pause", [this](const json&) { return session->pause(); });
@@ -194,7 +219,8 @@ Server::Server(ServerOptions options) : impl_(std::make_unique<Impl>()) {
   if (impl_->options.web_root.empty()) impl_->options.web_root = machine::data_dir() + "/web";
   impl_->store = std::make_unique<Store>(impl_->options.database);
   impl_->session = std::make_unique<Session>(impl_->options, *impl_->store, impl_->hub);
-  impl_->http.set_payload_max_length(impl_->options.max_body_bytes);
+  impl_->http.set_payload_max_length(
+      std::max(impl_->options.max_body_bytes, impl_->upload_body_limit()));
   impl_->http.set_read_timeout(10, 0);
   impl_->routes();
 }

@@ -18,11 +18,12 @@ struct ServerOptions {
   int port = 8080;       // 0: pick a free port (tests)
   std::string web_root;  // the UI folder; default <data_dir>/web
   std::string database = "penscript.db";
-  std::string serial_port;          // empty: attach the virtual machine
-  double vm_speed = 20;             // the virtual machine's speed-up
-  std::string profile_path;         // empty: the shipped default profile
-  size_t max_body_bytes = 1 << 20;  // larger requests are refused with 413
-  size_t max_text_chars = 20000;    // longer texts are refused with 413
+  std::string serial_port;              // empty: attach the virtual machine
+  double vm_speed = 20;                 // the virtual machine's speed-up
+  std::string profile_path;             // empty: the shipped default profile
+  size_t max_body_bytes = 1 << 20;      // larger requests are refused with 413
+  size_t max_text_chars = 20000;        // longer texts are refused with 413
+  size_t max_drawing_bytes = 4u << 20;  // an uploaded SVG or G-code file; larger: 413
 };
 
 class Server {

@@ -8,6 +8,8 @@
 #include <deque>
 
 #include "api_error.h"
+#include "drawing_library.h"
+#include "drawing_pages.h"
 #include "event_hub.h"
 #include "link/serial_port.h"
 #include "link/streamer.h"
@@ -63,7 +65,13 @@ struct Plan {
   size_t lines = 0;
   double width_mm = 0, height_mm = 0;
   std::vector<std::string> warnings;
+  DrawingPages drawings;  // the placed drawings' boxes and notes (its pages are moved out)
+  std::vector<ink::Box> text_boxes;  // the handwriting's extent on each page
 };
+
+bool blank(const std::string& text) {
+  return text.find_first_not_of(" \t\r\n") == std::string::npos;
+}
 
 }  // namespace
 
@@ -71,6 +79,7 @@ struct Session::Impl {
   ServerOptions options;
   Store& store;
   EventHub& hub;
+  DrawingLibrary drawings;
 
   std::mutex mu;  // the profile, the connection and everything about the current job
   machine::Profile profile;
@@ -90,7 +99,14 @@ struct Session::Impl {
   std::atomic<bool> running{false};
   std::condition_variable wake;
 
-  Impl(const ServerOptions& o, Store& s, EventHub& h) : options(o), store(s), hub(h) {}
+  Impl(const ServerOptions& o, Store& s, EventHub& h)
+      : options(o), store(s), hub(h), drawings(s, drawing_limits(o)) {}
+
+  static DrawingLimits drawing_limits(const ServerOptions& o) {
+    DrawingLimits l;
+    l.max_bytes = o.max_drawing_bytes;
+    return l;
+  }
 
   void load_profile() {
     profile = options.profile_path.empty() ? machine::default_profile()
@@ -230,26 +246,42 @@ struct Session::Impl {
     Plan plan;
     plan.width_mm = size.width_mm;
     plan.height_mm = size.height_mm;
-    text::Layout layout;
-    try {
-      layout = text::lay_out(text, *engine, so, lo);
-    } catch (const std::exception& e) {
-      throw ApiError(400, e.what());  // empty text, characters the engine cannot write
+    const json placements = body.value("drawings", json());
+    const bool has_drawings = placements.is_array() && !placements.empty();
+    std::vector<ink::Ink> text_pages;
+    // A page of drawings alone needs no text; otherwise the text must be there to write.
+    if (!(has_drawings && blank(text))) {
+      text::Layout layout;
+      try {
+        layout = text::lay_out(text, *engine, so, lo);
+      } catch (const std::exception& e) {
+        throw ApiError(400, e.what());  // empty text, characters the engine cannot write
+      }
+      plan.lines = layout.lines;
+      if (layout.shrunk_lines) plan.warnings.push_back("some lines were shrunk to fit the width");
+      for (text::PageInk& page : layout.pages) text_pages.push_back(std::move(page.ink));
     }
-    plan.lines = layout.lines;
-    if (layout.shrunk_lines) plan.warnings.push_back("some lines were shrunk to fit the width");
+    for (const ink::Ink& page : text_pages) plan.text_boxes.push_back(ink::bounds(page));
+    plan.drawings =
+        place_drawings(std::move(text_pages), size.width_mm, size.height_mm, placements, drawings);
+    for (const std::string& n : plan.drawings.notes) plan.warnings.push_back(n);
+    for (const std::string& n : plan.drawings.off_page) plan.warnings.push_back(n);
     machine::Transform transform(p);
-    for (const text::PageInk& page : layout.pages) {
+    for (ink::Ink& page : plan.drawings.pages) {
       PageJob pj;
-      pj.intended = page.ink;
+      pj.intended = std::move(page);
       try {
         pj.job = transform.build_job(pj.intended);
       } catch (const machine::BoundsError& e) {
-        throw ApiError(400, std::string(e.what()) + " (choose a smaller page or margin)");
+        throw ApiError(400, std::string(e.what()) +
+                                (has_drawings ? " (move or shrink the drawing, or choose a smaller "
+                                                "page or margin)"
+                                              : " (choose a smaller page or margin)"));
       }
       pj.estimate_s = machine::job_time_s(pj.job, p);
       plan.pages.push_back(std::move(pj));
     }
+    plan.drawings.pages.clear();
     return plan;
   }
 
@@ -437,7 +469,8 @@ json Session::preview(const json& request) {
   json pages = json::array();
   size_t moves = 0;
   double pen_down = 0, estimate = 0;
-  for (const PageJob& pj : plan.pages) {
+  for (size_t i = 0; i < plan.pages.size(); ++i) {
+    const PageJob& pj = plan.pages[i];
     machine::PreviewOptions po;
     po.page_width_mm = plan.width_mm;
     po.page_height_mm = plan.height_mm;
@@ -446,12 +479,22 @@ json Session::preview(const json& request) {
     moves += s.moves;
     pen_down += s.pen_down_mm;
     estimate += pj.estimate_s;
+    // Where the handwriting ends, so the UI can put a signature under it.
+    json text_box = nullptr;
+    if (i < plan.text_boxes.size() && !plan.text_boxes[i].empty) {
+      const ink::Box& b = plan.text_boxes[i];
+      text_box = {b.min_x, b.min_y, b.max_x, b.max_y};
+    }
     pages.push_back({{"svg", machine::preview_svg(machine::job_to_ink(pj.job), &pj.job, po)},
                      {"moves", s.moves},
-                     {"strokes", s.strokes}});
+                     {"strokes", s.strokes},
+                     {"text_box", text_box}});
   }
   return {{"pages", pages},
           {"lines", plan.lines},
+          {"drawings", plan.drawings.drawings},
+          {"drawings_pen_up_mm",
+           {{"before", plan.drawings.pen_up_before_mm}, {"after", plan.drawings.pen_up_after_mm}}},
           {"moves", moves},
           {"pen_down_mm", pen_down},
           {"estimate_s", estimate},
@@ -463,6 +506,10 @@ json Session::preview(const json& request) {
 json Session::write(const json& request) {
   Impl& d = *impl_;
   Plan plan = d.plan(request);
+  // The preview may show a drawing off the paper, to be dragged back; the machine may not draw it.
+  if (!plan.drawings.off_page.empty()) {
+    throw ApiError(400, plan.drawings.off_page.front() + "; nothing was sent (move or shrink it)");
+  }
   std::lock_guard<std::mutex> lock(d.mu);
   d.require_idle_connection();
   size_t total = 0;
@@ -472,6 +519,10 @@ json Session::write(const json& request) {
   // Home first unless the machine already knows where it is.
   d.launch(std::move(plan.pages), !d.homed, id, "write");
   return {{"job_id", id}, {"moves_total", total}};
+}
+
+DrawingLibrary& Session::drawings() {
+  return impl_->drawings;
 }
 
 json Session::pause() {

@@ -16,6 +16,7 @@ namespace server {
 
 class Store;
 class EventHub;
+class DrawingLibrary;
 
 class Session {
  public:
@@ -39,6 +40,7 @@ class Session {
   nlohmann::json connect(const nlohmann::json& request);
   nlohmann::json fit_z(const nlohmann::json& request);
   nlohmann::json save_z(const nlohmann::json& request);
+  DrawingLibrary& drawings();  // the uploaded drawings that previews and writes place
 
  private:
   struct Impl;
