@@ -1,6 +1,7 @@
-// penscript bench precision|speed|synth|backlash|shaping: the paper's measurements on the
-// virtual machine (simulated time), each against its baseline in the same run. Results as JSON
-// (with --json: one object on the last line) and SVG plots in --out.
+// penscript bench precision|speed|synth|backlash|shaping|faults: the paper's measurements on the
+// virtual machine (simulated time), each against its baseline in the same run; faults is issue
+// 10's: one job streamed under each injected fault, compared stroke by stroke with the clean run.
+// Results as JSON (with --json: one object on the last line) and SVG plots in --out.
 #include <sys/stat.h>
 
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/backlash.h"
+#include "bench/faults.h"
 #include "bench/precision.h"
 #include "bench/shaping_bench.h"
 #include "bench/speed.h"
@@ -78,6 +80,23 @@ void print_summary(const std::string& which, const nlohmann::json& j) {
                     e["ms_per_char_line"].get<double>(), e["ms_per_char_page"].get<double>());
       }
     }
+  } else if (which == "faults") {
+    std::printf("one job: %zu moves, %zu strokes; strokes lost / doubled / extra per fault:\n",
+                j["moves_per_job"].get<size_t>(), j["strokes_per_job"].get<size_t>());
+    for (const auto& r : j["byte_faults"]) {
+      std::printf(
+          "%-8s %.3f: %zu/%zu jobs done, %7zu moves, %5zu resends, %4zu resyncs, "
+          "%4zu damaged replies, strokes %zu / %zu / %zu\n",
+          r["fault"].get<std::string>().c_str(), r["rate"].get<double>(),
+          r["completed"].get<size_t>(), r["jobs"].get<size_t>(), r["moves_done"].get<size_t>(),
+          r["resends"].get<size_t>(), r["resyncs"].get<size_t>(),
+          r["garbled_replies"].get<size_t>(), r["strokes_lost"].get<size_t>(),
+          r["strokes_doubled"].get<size_t>(), r["strokes_extra"].get<size_t>());
+    }
+    for (const auto& e : j["events"]) {
+      std::printf("%s: %s, %s\n", e["spec"].get<std::string>().c_str(),
+                  e["outcome"].get<std::string>().c_str(), e["message"].get<std::string>().c_str());
+    }
   } else if (which == "shaping") {
     for (const auto& v : j["variants"]) {
       std::printf(
@@ -146,9 +165,18 @@ int run_bench(const BenchArgs& a) {
     o.synth = so;
     o.tiny = a.tiny;
     j = bench::run_shaping(profile, o);
+  } else if (a.which == "faults") {
+    bench::FaultsBenchOptions o;
+    o.seeds = a.repeats;
+    if (a.tiny) {
+      o.rates = {0.01};
+      o.seeds = 1;
+      o.strokes = 3;
+    }
+    j = bench::run_faults_bench(profile, o);
   } else {
     throw std::invalid_argument("unknown benchmark '" + a.which +
-                                "': precision, speed, synth, backlash or shaping");
+                                "': precision, speed, synth, backlash, shaping or faults");
   }
   j["profile"] = profile.name;
   const std::string path = a.out_dir + "/bench-" + a.which + ".json";
@@ -163,12 +191,14 @@ int run_bench(const BenchArgs& a) {
 }
 
 const app::CommandRegistration kBench{app::Command{
-    "bench", "measure precision, speed, synthesis, shaping and backlash on the virtual machine",
+    "bench",
+    "measure precision, speed, synthesis, shaping, backlash and fault tolerance on the virtual "
+    "machine",
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<BenchArgs>();
-      sub.add_option("which", a->which, "precision, speed, synth, backlash or shaping")
+      sub.add_option("which", a->which, "precision, speed, synth, backlash, shaping or faults")
           ->required()
-          ->check(CLI::IsMember({"precision", "speed", "synth", "backlash", "shaping"}));
+          ->check(CLI::IsMember({"precision", "speed", "synth", "backlash", "shaping", "faults"}));
       sub.add_flag("--json", a->json, "print the results as one JSON object on the last line");
       sub.add_option("--profile", a->profile_file,
                      "machine profile JSON (default: profiles/default.json)");
@@ -181,7 +211,9 @@ const app::CommandRegistration kBench{app::Command{
       sub.add_option("--lines", a->lines, "precision: how many lines (1-10)")
           ->capture_default_str()
           ->check(CLI::Range(1, 10));
-      sub.add_option("--repeats", a->repeats, "synth: runs per engine (the median is reported)")
+      sub.add_option("--repeats", a->repeats,
+                     "synth: runs per engine (the median is reported); faults: jobs per fault "
+                     "and rate (seeds 1..N)")
           ->capture_default_str()
           ->check(CLI::Range(1, 100));
       sub.add_option("--seed", a->seed, "handwriting seed")->capture_default_str();

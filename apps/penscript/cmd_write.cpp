@@ -35,6 +35,7 @@ struct WriteArgs {
   int baud = 115200;
   bool vm = false;
   double vm_speed = 50;
+  std::string vm_faults;  // faults the VM injects, as `penscript vm --faults` (src/vm/faults.h)
   std::string engine = synth::default_engine_name();
   std::string style;
   uint64_t seed = 1;
@@ -169,6 +170,7 @@ int stream_pages(const WriteArgs& a, const machine::Profile& profile, std::vecto
   if (a.vm) {
     vm::VmOptions vo;
     vo.profile = profile;
+    vo.faults = vm::parse_faults(a.vm_faults);
     server = std::make_unique<vm::PtyServer>(vo, a.vm_speed);
     const std::string path = server->start();
     std::fprintf(stderr, "virtual machine on %s at %gx real time\n", path.c_str(), a.vm_speed);
@@ -276,6 +278,12 @@ int run_write(const WriteArgs& a) {
   if (!a.trace_file.empty() && !a.vm) {
     throw std::invalid_argument("--trace saves what the virtual machine drew: it needs --vm");
   }
+  if (!a.vm_faults.empty() && !a.vm) {
+    throw std::invalid_argument("--vm-faults makes the virtual machine misbehave: it needs --vm");
+  }
+#ifdef PENSCRIPT_WRITE_HAS_VM
+  vm::parse_faults(a.vm_faults);  // a bad spelling is an error before anything is drawn
+#endif
 
   std::unique_ptr<synth::Engine> engine = synth::make_engine(a.engine);
   synth::Options so;
@@ -356,6 +364,9 @@ const app::CommandRegistration kWrite{app::Command{
       sub.add_option("--vm-speed", a->vm_speed, "virtual machine speed, times real time")
           ->capture_default_str()
           ->check(CLI::PositiveNumber);
+      sub.add_option("--vm-faults", a->vm_faults,
+                     "faults the virtual machine injects, as `penscript vm --faults`: "
+                     "drop=P,corrupt=P,dup=P,skip=P,reset-at=S,close-at=S,switch-at=AXIS@S,seed=N");
       sub.add_option("--engine", a->engine, "handwriting engine")->capture_default_str();
       sub.add_option("--style", a->style, "engine style (a font, writer=N, a style file)");
       sub.add_option("--seed", a->seed, "same seed, same handwriting")->capture_default_str();
