@@ -3,6 +3,7 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -469,6 +470,71 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
   result.valid_nats_per_line = last_valid.per_line;
   result.wall_seconds = elapsed();
   return result;
+}
+
+struct FineTuner::Impl {
+  Network net;
+  Adam adam;
+  double learning_rate = 0, clip_norm = 0;
+};
+
+FineTuner::FineTuner(const ModelFile& base, const std::vector<std::string>& trainable,
+                     double learning_rate, double clip_norm, int threads)
+    : impl_(std::make_unique<Impl>()) {
+  const ModelInfo info = info_from_json(base.header, "<base network>");
+  check_parameters(base, info, "<base network>");
+  torch::set_num_threads(std::max(1, threads));
+  impl_->net = network_from_file(base, info);
+  impl_->learning_rate = learning_rate;
+  impl_->clip_norm = clip_norm;
+  // clip_gradients and adam_step walk net.names: only the trained parameters go there.
+  Network& net = impl_->net;
+  for (const std::string& name : trainable)
+    if (!net.p.count(name)) throw std::invalid_argument("the network has no parameter " + name);
+  for (const std::string& name : net.names) {
+    const bool trains = std::find(trainable.begin(), trainable.end(), name) != trainable.end();
+    net.p[name].set_requires_grad(trains);
+  }
+  net.names = trainable;
+}
+
+FineTuner::~FineTuner() = default;
+
+double FineTuner::step(const std::vector<Example>& batch_lines) {
+  Network& net = impl_->net;
+  std::vector<const Example*> chosen;
+  for (const Example& e : batch_lines) chosen.push_back(&e);
+  Batch batch = make_batch(chosen, int64_t(net.info.alphabet.size()));
+  torch::Tensor total = point_loss(forward(net, batch), batch, net.info.sizes.mixtures).sum();
+  const double loss_sum = total.item<double>();
+  if (net.names.empty()) return loss_sum / double(batch.points);
+  (total / double(batch.points)).backward();
+  const double norm = clip_gradients(net, impl_->clip_norm);
+  if (std::isfinite(loss_sum) && std::isfinite(norm))
+    adam_step(net, impl_->adam, impl_->learning_rate);
+  else
+    for (const auto& name : net.names) net[name].mutable_grad().zero_();
+  return loss_sum / double(batch.points);
+}
+
+double FineTuner::loss(const std::vector<Example>& examples) {
+  return evaluate(impl_->net, examples, 16).per_point;
+}
+
+std::map<std::string, synth::rnn::Tensor> FineTuner::parameters() const {
+  std::map<std::string, synth::rnn::Tensor> out;
+  for (const std::string& name : impl_->net.names) out[name] = from_torch(impl_->net.p.at(name));
+  return out;
+}
+
+void FineTuner::set_parameters(const std::map<std::string, synth::rnn::Tensor>& values) {
+  torch::NoGradGuard no_grad;
+  for (const auto& [name, value] : values) {
+    torch::Tensor& p = impl_->net.p.at(name);
+    if (p.sizes().vec() != value.shape)
+      throw std::invalid_argument("parameter " + name + " has another shape");
+    p.copy_(to_torch(value));
+  }
 }
 
 }  // namespace synth::rnn

@@ -6,6 +6,8 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -56,5 +58,31 @@ std::vector<std::vector<float>> torch_outputs(const ModelFile& model, const Exam
 
 // Mean negative log-likelihood in nats per point of `examples` under `model`.
 double torch_loss(const ModelFile& model, const std::vector<Example>& examples);
+
+// Fine-tuning a trained network on a few lines (post-training, adapt.cpp): Adam on the named
+// parameters only, every other parameter frozen (and no gradient is computed for the layers below
+// the lowest trained one). libtorch stays in trainer.cpp.
+class FineTuner {
+ public:
+  // Throws ModelError for a file that is not a network, std::invalid_argument for an unknown name.
+  FineTuner(const ModelFile& base, const std::vector<std::string>& trainable, double learning_rate,
+            double clip_norm, int threads);
+  ~FineTuner();
+  FineTuner(const FineTuner&) = delete;
+  FineTuner& operator=(const FineTuner&) = delete;
+
+  // One Adam update on `batch` (all of it at once); returns its loss in nats per point before the
+  // update. A non-finite loss or gradient skips the update.
+  double step(const std::vector<Example>& batch);
+  // Nats per point of `examples` with the current parameters, no update.
+  double loss(const std::vector<Example>& examples);
+  // The trained parameters' current values, by name (without the "p/" prefix).
+  std::map<std::string, Tensor> parameters() const;
+  void set_parameters(const std::map<std::string, Tensor>& values);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace synth::rnn
