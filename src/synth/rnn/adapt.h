@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "ink/ink.h"
+#include "synth/rnn/dataset.h"
 #include "synth/rnn/layout.h"
 
 namespace synth::rnn {
@@ -30,6 +31,9 @@ struct StyleSample {
   std::string text;
   ink::Ink ink;
   std::string label;  // names the sample in error messages (a file name, a database id)
+  // The ink's x-height in its own units when known, its baseline then at y = 0 (corpus lines:
+  // 2.5 mm); 0: both estimated from the ink (corpus::normalize_line).
+  double x_height = 0;
 };
 
 // A sample that cannot train: no text, empty ink, too few points for its text, characters the
@@ -83,12 +87,16 @@ struct AdaptResult {
   double train_before = 0, train_after = 0;      // nats/point on the training lines (no jitter)
   double heldout_before = 0, heldout_after = 0;  // nats/point on the held-out lines (best step)
   size_t train_lines = 0, heldout_lines = 0;
-  std::string priming_text;  // the sample kept for priming
+  std::vector<size_t> heldout_samples;  // indices into `samples` of the held-out lines
+  std::string priming_text;             // the sample kept for priming
   double seconds = 0;
 };
 
 // Checks one sample against the network's alphabet; throws SampleError.
 void check_sample(const StyleSample& sample, const ModelInfo& info);
+
+// The sample as the network reads it: x-heights, resampled `spacing` apart (model_spacing()).
+Line sample_line(const StyleSample& sample, double spacing);
 
 // Post-trains the base network on `samples` and writes the style file (atomically: a killed or
 // cancelled run never leaves half a file). `progress` (may be empty) is called after every step.

@@ -1,0 +1,333 @@
+// Post-training on a writer's lines (adapt.h). The torch work is FineTuner (trainer.cpp); this file
+// turns samples into training lines, splits off the held-out ones, jitters, stops early and writes
+// the style file.
+#include "synth/rnn/adapt.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <random>
+#include <set>
+
+#include "synth/corpus/corpus.h"
+#include "synth/rnn/dataset.h"
+#include "synth/rnn/rnn_engine.h"
+#include "synth/rnn/style.h"
+#include "synth/rnn/style_file.h"
+#include "synth/rnn/trainer.h"
+
+namespace synth::rnn {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Points = std::vector<std::array<float, 3>>;
+
+// The limits of one sample (the network trains on lines up to 40-80 characters and 700-800 points).
+constexpr size_t kMaxChars = 80;
+constexpr size_t kMaxPoints = 1200;
+// Fewer prepared points than this per written character cannot be the text (a dot, a dash);
+// more than the sampler's runaway limit (40 per character) is not one line of it either.
+constexpr double kMinPointsPerChar = 1.0;
+constexpr double kMaxPointsPerChar = 40.0;
+
+// The sample in x-heights, baseline at y = 0, starting at x = 0: [x, y, eos].
+Points normalised_points(const StyleSample& sample) {
+  ink::Ink ink = sample.ink;
+  if (sample.x_height > 0) {
+    const ink::Box box = ink::bounds(ink);
+    ink::translate(ink, -box.min_x, 0);
+    ink::scale(ink, 1.0 / sample.x_height);
+  } else {
+    corpus::normalize_line(ink, 1.0);
+  }
+  return corpus::record_from_ink(ink).points;
+}
+
+size_t written_chars(const std::string& text) {
+  return size_t(std::count_if(text.begin(), text.end(), [](char c) { return c != ' '; }));
+}
+
+std::string name_of(const StyleSample& s, size_t index) {
+  return s.label.empty() ? "sample " + std::to_string(index + 1) : s.label;
+}
+
+void check_sample_at(const StyleSample& sample, const ModelInfo& info, double spacing,
+                     const std::string& name) {
+  auto fail = [&](const std::string& what) { throw SampleError(name + ": " + what); };
+  if (sample.text.find_first_not_of(' ') == std::string::npos)
+    fail("no text: a sample must say what it reads (its \"text\")");
+  if (sample.text.size() > kMaxChars)
+    fail("the text is longer than " + std::to_string(kMaxChars) +
+         " characters: one line per sample");
+  const std::string unknown = unknown_characters(info.alphabet, sample.text);
+  if (!unknown.empty()) fail("characters the network does not know: " + unknown);
+  size_t raw = 0;
+  for (const ink::Stroke& s : sample.ink.strokes)
+    for (const ink::Point& p : s) {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y)) fail("a point is not a finite number");
+      ++raw;
+    }
+  if (raw < 2) fail("the ink is empty");
+  const ink::Box box = ink::bounds(sample.ink);
+  if (!(box.width() > 0) || !(box.height() > 0)) fail("the ink has no width or no height");
+  if (!(sample.x_height >= 0) || !std::isfinite(sample.x_height)) fail("a bad x-height");
+  PrepareOptions prep;
+  prep.x_height_mm = 1;
+  prep.spacing = spacing;
+  const Line line = prepare_line(sample.text, normalised_points(sample), prep);
+  for (const auto& o : line.offsets)
+    if (!std::isfinite(o[0]) || !std::isfinite(o[1])) fail("the ink cannot be normalised");
+  const double chars = double(written_chars(sample.text));
+  const double points = double(line.offsets.size());
+  if (points < kMinPointsPerChar * chars)
+    fail("too little ink for its text (" + std::to_string(line.offsets.size()) + " points for " +
+         std::to_string(written_chars(sample.text)) + " characters): is it the right text?");
+  if (points > kMaxPointsPerChar * chars + 20 || line.offsets.size() > kMaxPoints)
+    fail("too much ink for its text (" + std::to_string(line.offsets.size()) + " points for " +
+         std::to_string(written_chars(sample.text)) + " characters): one line, and the right text");
+}
+
+// Light augmentation, drawn anew each step: a slant (shear) of up to ±4°, horizontal and vertical
+// scale of ±6 %, and the resampling spacing ±15 % (the point density is the network's speed).
+// Small enough that the jittered line is still the writer's; it keeps the few lines from being
+// learnt point by point.
+Line jittered(const std::string& text, const Points& points, double spacing, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double shear = std::tan(4.0 * M_PI / 180) * u(rng);
+  const double sx = 1 + 0.06 * u(rng), sy = 1 + 0.06 * u(rng);
+  PrepareOptions prep;
+  prep.x_height_mm = 1;
+  prep.spacing = spacing * (1 + 0.15 * u(rng));
+  Points moved = points;
+  for (auto& p : moved) {
+    p[0] = float(sx * (p[0] - shear * p[1]));  // y is down: up-strokes lean right for shear > 0
+    p[1] = float(sy * p[1]);
+  }
+  return prepare_line(text, moved, prep);
+}
+
+std::vector<std::string> trainable_names(Trainable t, const ModelInfo& info) {
+  std::vector<std::string> names;
+  const std::string top = "l" + std::to_string(info.sizes.layers) + "_";
+  for (const auto& [name, shape] : parameter_shapes(info)) {
+    const bool output = name.rfind("out_", 0) == 0;
+    // With one layer, "top" is the first layer (the window, which aligns with the text, stays).
+    const bool last_lstm = name.rfind(top, 0) == 0;
+    if (t == Trainable::all || output || (t == Trainable::top && last_lstm)) names.push_back(name);
+  }
+  return names;
+}
+
+// The training line to prime with: the one with the most distinct letters (it shows the most of
+// the hand), then the shorter.
+size_t priming_choice(const std::vector<StyleSample>& samples, const std::vector<size_t>& train) {
+  size_t best = train.front(), best_distinct = 0;
+  for (size_t i : train) {
+    const std::set<char> distinct(samples[i].text.begin(), samples[i].text.end());
+    if (distinct.size() > best_distinct ||
+        (distinct.size() == best_distinct && samples[i].text.size() < samples[best].text.size())) {
+      best = i;
+      best_distinct = distinct.size();
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+Trainable parse_trainable(const std::string& name) {
+  if (name == "output") return Trainable::output;
+  if (name == "top") return Trainable::top;
+  if (name == "all") return Trainable::all;
+  throw std::invalid_argument("unknown part to train '" + name + "': output, top or all");
+}
+
+std::string trainable_name(Trainable t) {
+  switch (t) {
+    case Trainable::output:
+      return "output";
+    case Trainable::top:
+      return "top";
+    case Trainable::all:
+      return "all";
+  }
+  return "?";
+}
+
+void check_style_name(const std::string& name) {
+  const bool ok =
+      !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+      });
+  if (!ok || name == "none" || name == "default")
+    throw std::invalid_argument(
+        "a style name is 1-64 letters, digits, '-' or '_' (not 'none' or "
+        "'default'): '" +
+        name + "'");
+}
+
+std::string style_file_path(const std::string& name) {
+  check_style_name(name);
+  return styles_dir() + "/" + name + ".psstyle";
+}
+
+Line sample_line(const StyleSample& sample, double spacing) {
+  PrepareOptions prep;
+  prep.x_height_mm = 1;
+  prep.spacing = spacing;
+  return prepare_line(sample.text, normalised_points(sample), prep);
+}
+
+void check_sample(const StyleSample& sample, const ModelInfo& info) {
+  check_sample_at(sample, info, PrepareOptions{}.spacing, name_of(sample, 0));
+}
+
+AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSample>& samples,
+                        const std::function<void(const AdaptProgress&)>& progress,
+                        const std::atomic<bool>* cancel) {
+  const auto started = Clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
+  check_style_name(options.style);
+  if (options.steps < 0 || !(options.learning_rate > 0) || options.validate_every < 1 ||
+      options.patience < 1)
+    throw std::invalid_argument(
+        "steps >= 0, a positive learning rate, validate-every >= 1 and "
+        "patience >= 1, please");
+  if (samples.size() < options.heldout + 1)
+    throw std::invalid_argument("need at least " + std::to_string(options.heldout + 1) +
+                                " samples (" + std::to_string(options.heldout) +
+                                " held out for early stopping), have " +
+                                std::to_string(samples.size()));
+  const std::string model_path =
+      options.model_path.empty() ? default_model_path() : options.model_path;
+  if (!std::filesystem::exists(model_path))
+    throw ModelError("the base network " + model_path + " is missing");
+  const ModelFile base = load_model_file(model_path);
+  if (base.header.value("kind", "model") == "style")
+    throw ModelError(model_path + " is a style, not a network");
+  const ModelInfo info = info_from_json(base.header, model_path);
+  check_parameters(base, info, model_path);
+  const double spacing = model_spacing(base);
+  for (size_t i = 0; i < samples.size(); ++i)
+    check_sample_at(samples[i], info, spacing, name_of(samples[i], i));
+
+  // The split: held-out lines chosen by the seed, never trained on.
+  std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + 7);
+  std::vector<size_t> order(samples.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng() % i]);
+  std::vector<size_t> held(order.begin(), order.begin() + std::ptrdiff_t(options.heldout));
+  std::vector<size_t> train(order.begin() + std::ptrdiff_t(options.heldout), order.end());
+  std::sort(held.begin(), held.end());
+  std::sort(train.begin(), train.end());
+
+  PrepareOptions prep;
+  prep.x_height_mm = 1;
+  prep.spacing = spacing;
+  std::vector<Points> points(samples.size());
+  std::vector<Example> train_clean, held_clean;
+  for (size_t i = 0; i < samples.size(); ++i) points[i] = normalised_points(samples[i]);
+  for (size_t i : train)
+    train_clean.push_back(encode(prepare_line(samples[i].text, points[i], prep), info));
+  for (size_t i : held)
+    held_clean.push_back(encode(prepare_line(samples[i].text, points[i], prep), info));
+
+  const std::vector<std::string> names = trainable_names(options.trainable, info);
+  FineTuner tuner(base, names, options.learning_rate, options.clip_norm, options.threads);
+
+  AdaptResult result;
+  result.train_lines = train.size();
+  result.heldout_lines = held.size();
+  result.heldout_samples = held;
+  result.train_before = tuner.loss(train_clean);
+  result.heldout_before = held.empty() ? 0 : tuner.loss(held_clean);
+  const std::map<std::string, Tensor> pretrained = tuner.parameters();
+  std::map<std::string, Tensor> best_params;  // empty: the pretrained parameters are the best
+  double best = result.heldout_before;
+  int best_step = 0, bad = 0, step = 0;
+  while (step < options.steps) {
+    if (cancel && cancel->load()) {
+      result.cancelled = true;
+      break;
+    }
+    if (seconds() > options.max_seconds) {
+      result.stopped_early = true;
+      break;
+    }
+    std::vector<Example> batch;
+    if (!options.augment)
+      batch = train_clean;
+    else
+      for (size_t i : train)
+        batch.push_back(encode(jittered(samples[i].text, points[i], spacing, rng), info));
+    AdaptProgress p;
+    p.train_loss = tuner.step(batch);
+    p.step = ++step;
+    p.total = options.steps;
+    if (!held.empty() && (step % options.validate_every == 0 || step == options.steps)) {
+      p.evaluated = true;
+      p.heldout_loss = tuner.loss(held_clean);
+      if (p.heldout_loss < best) {
+        best = p.heldout_loss;
+        best_step = step;
+        best_params = tuner.parameters();
+        bad = 0;
+      } else {
+        ++bad;
+      }
+    }
+    p.best_heldout = best;
+    p.best_step = best_step;
+    p.seconds = seconds();
+    if (progress) progress(p);
+    if (!held.empty() && bad >= options.patience) {
+      result.stopped_early = true;
+      break;
+    }
+  }
+  if (held.empty()) {  // nothing to stop on: the last parameters are the result
+    best_params = tuner.parameters();
+    best_step = step;
+  }
+  result.steps = step;
+  result.best_step = best_step;
+  tuner.set_parameters(best_step > 0 ? best_params : pretrained);
+  result.train_after = tuner.loss(train_clean);
+  result.heldout_after = held.empty() ? 0 : best;
+  const size_t priming = priming_choice(samples, train);
+  result.priming_text = samples[priming].text;
+  result.seconds = seconds();
+
+  // Cancelled before anything beat the pretrained network: nothing worth a file.
+  if (result.cancelled && best_step == 0) return result;
+  StyleFile style;
+  style.name = options.style;
+  style.base_fingerprint = model_fingerprint(base);
+  style.priming.line = prepare_line(samples[priming].text, points[priming], prep);
+  style.parameters = best_params;  // empty when the pretrained network stayed the best
+  style.record = {{"base_model", model_path},
+                  {"samples", samples.size()},
+                  {"train_lines", train.size()},
+                  {"heldout_lines", held.size()},
+                  {"trainable", trainable_name(options.trainable)},
+                  {"learning_rate", options.learning_rate},
+                  {"steps", step},
+                  {"best_step", best_step},
+                  {"augment", options.augment},
+                  {"seed", options.seed},
+                  {"train_before", result.train_before},
+                  {"train_after", result.train_after},
+                  {"heldout_before", result.heldout_before},
+                  {"heldout_after", result.heldout_after},
+                  {"seconds", result.seconds}};
+  result.path = options.output.empty() ? style_file_path(options.style) : options.output;
+  std::filesystem::create_directories(std::filesystem::absolute(result.path).parent_path());
+  save_style_file(style, result.path);
+  result.saved = true;
+  return result;
+}
+
+}  // namespace synth::rnn
