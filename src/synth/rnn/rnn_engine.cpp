@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
+#include <mutex>
 
 #include "machine/profile.h"
 #include "synth/rnn/line_ink.h"
 #include "synth/rnn/sampler.h"
 #include "synth/rnn/style.h"
+#include "synth/rnn/style_file.h"
 
 namespace synth::rnn {
 namespace {
@@ -14,7 +17,11 @@ namespace {
 class RnnEngine : public Engine {
  public:
   RnnEngine(const std::string& path, int threads)
-      : path_(path), sampler_(load(path), path), threads_(std::max(1, threads)) {}
+      : path_(path),
+        base_(load(path)),
+        sampler_(base_, path),
+        spacing_(model_spacing(base_)),
+        threads_(std::max(1, threads)) {}
 
   std::string name() const override { return "rnn"; }
 
@@ -33,7 +40,18 @@ class RnnEngine : public Engine {
     if (!(options.x_height_mm > 0) || options.x_height_mm > 1000)
       throw std::invalid_argument("x-height must be a positive size in millimetres");
 
-    const Priming style = load_style(options.style, sampler_.info());
+    // A post-trained style brings its own network (the base with the adapted parameters).
+    const Sampler* sampler = &sampler_;
+    std::shared_ptr<const Styled> styled;
+    Priming style;
+    const std::string style_path = find_style_file(options.style);
+    if (!style_path.empty()) {
+      styled = load_styled(style_path);
+      if (styled->sampler) sampler = styled->sampler.get();
+      style = styled->priming;
+    } else {
+      style = load_style(options.style, sampler_.info(), spacing_);
+    }
     const Priming* priming = style.line.offsets.empty() ? nullptr : &style;
     SampleOptions so;
     so.bias = options.bias;
@@ -51,7 +69,7 @@ class RnnEngine : public Engine {
       }
     std::vector<SampledLine> sampled(lines.size());
     if (!texts.empty()) {
-      auto out = sampler_.sample(texts, so, priming, ids);
+      auto out = sampler->sample(texts, so, priming, ids);
       for (size_t j = 0; j < ids.size(); ++j) sampled[ids[j]] = std::move(out[j]);
     }
 
@@ -65,6 +83,28 @@ class RnnEngine : public Engine {
   }
 
  private:
+  struct Styled {
+    Priming priming;
+    std::unique_ptr<Sampler> sampler;  // null when the style kept the base network's parameters
+  };
+
+  // Loaded once per file (and again when the file changes: `penscript adapt` rewrote it).
+  std::shared_ptr<const Styled> load_styled(const std::string& path) {
+    if (!std::filesystem::exists(path))
+      throw std::invalid_argument("the style file " + path + " does not exist");
+    const auto stamp = std::filesystem::last_write_time(path);
+    std::lock_guard<std::mutex> lock(styles_mutex_);
+    auto it = styles_.find(path);
+    if (it != styles_.end() && it->second.first == stamp) return it->second.second;
+    const StyleFile file = load_style_file(path, base_);
+    auto styled = std::make_shared<Styled>();
+    styled->priming = file.priming;
+    if (!file.parameters.empty())
+      styled->sampler = std::make_unique<Sampler>(apply_style(base_, file), path);
+    styles_[path] = {stamp, styled};
+    return styled;
+  }
+
   static ModelFile load(const std::string& path) {
     if (!std::filesystem::exists(path))
       throw ModelError("the handwriting network " + path +
@@ -79,8 +119,13 @@ class RnnEngine : public Engine {
   }
 
   std::string path_;
+  ModelFile base_;
   Sampler sampler_;
+  double spacing_;
   int threads_;
+  std::mutex styles_mutex_;
+  std::map<std::string, std::pair<std::filesystem::file_time_type, std::shared_ptr<const Styled>>>
+      styles_;
 };
 
 }  // namespace

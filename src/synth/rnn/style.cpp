@@ -19,9 +19,19 @@ std::vector<std::string> style_names() {
   std::vector<std::string> names;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(styles_dir(), ec))
-    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
+    if (entry.path().extension() == ".json" || entry.path().extension() == ".psstyle")
+      names.push_back(entry.path().stem().string());
   std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
   return names;
+}
+
+std::string find_style_file(const std::string& style) {
+  if (style.empty() || style == "none") return "";
+  if (fs::path(style).extension() == ".psstyle") return style;  // missing: load names the path
+  if (style.find('/') != std::string::npos) return "";
+  const std::string named = styles_dir() + "/" + style + ".psstyle";
+  return fs::exists(named) ? named : "";
 }
 
 std::string default_style_path() {
@@ -29,12 +39,13 @@ std::string default_style_path() {
   return fs::exists(path) ? path : "";
 }
 
-Priming priming_from_ink(const ink::Ink& source, const ModelInfo& info) {
+Priming priming_from_ink(const ink::Ink& source, const ModelInfo& info, double spacing) {
   ink::Ink ink = source;
   corpus::normalize_line(ink, 1.0);  // offsets are in x-heights
   const corpus::Record record = corpus::record_from_ink(ink);
   PrepareOptions prep;
   prep.x_height_mm = 1.0;
+  prep.spacing = spacing;
   Priming p;
   p.line = prepare_line(source.text, record.points, prep);
   const std::string unknown = unknown_characters(info.alphabet, source.text);
@@ -46,7 +57,7 @@ Priming priming_from_ink(const ink::Ink& source, const ModelInfo& info) {
   return p;
 }
 
-Priming load_style(const std::string& style, const ModelInfo& info) {
+Priming load_style(const std::string& style, const ModelInfo& info, double spacing) {
   if (style == "none") return {};
   std::string path = style.empty() ? default_style_path() : style;
   if (path.empty()) return {};
@@ -66,7 +77,7 @@ Priming load_style(const std::string& style, const ModelInfo& info) {
     throw std::invalid_argument("the style file " + path +
                                 " has no \"text\": the network must know what it says");
   ink::Ink ink = corpus::ink_from_record(record);
-  return priming_from_ink(ink, info);
+  return priming_from_ink(ink, info, spacing);
 }
 
 }  // namespace synth::rnn

@@ -10,19 +10,25 @@
 
 namespace synth::rnn {
 
-// The shipped styles: data_dir()/models/styles/<name>.json (ink JSON with its text).
+// The styles: data_dir()/models/styles/<name>.json (ink JSON with its text: priming only) and
+// <name>.psstyle (post-trained by `penscript adapt`: adapted parameters and a priming line,
+// style_file.h). A name with both is the .psstyle.
 std::string styles_dir();
 std::vector<std::string> style_names();
+// The post-trained style file `style` names (a path ending in .psstyle, or a name with
+// styles_dir()/<name>.psstyle), else "".
+std::string find_style_file(const std::string& style);
 // data_dir()/models/styles/default.json when it exists, else "".
 std::string default_style_path();
 
 // `style`: "" for the default style (no priming if none is shipped), "none" for no priming, a
 // path to an ink JSON file with its "text", or the name of a shipped style. Throws
 // std::invalid_argument (unknown style, a style whose text the network cannot read) or
-// std::runtime_error (a broken file).
-Priming load_style(const std::string& style, const ModelInfo& info);
+// std::runtime_error (a broken file). `spacing`: the network's resampling spacing in x-heights
+// (model_spacing() of its file), so the priming line has the point density it was trained on.
+Priming load_style(const std::string& style, const ModelInfo& info, double spacing = 0.12);
 
 // Ink in any units to a priming line: baseline at 0, scaled to an x-height of 1.
-Priming priming_from_ink(const ink::Ink& source, const ModelInfo& info);
+Priming priming_from_ink(const ink::Ink& source, const ModelInfo& info, double spacing = 0.12);
 
 }  // namespace synth::rnn
