@@ -93,7 +93,8 @@ app::CommandRegistration reg{
        sub.add_option("--engine", a->engine, "handwriting engine (font, rnn)");
        sub.add_option("--seed", a->seed, "same seed, same ink");
        sub.add_option("--style", a->style,
-                      "font engine: a font name, writer=N, random, or FONT,writer=N");
+                      "font: a font name, writer=N, random, or FONT,writer=N; rnn: a style "
+                      "(penscript adapt) or an ink JSON file to prime with");
        sub.add_option("--bias", a->bias, "neatness: 0 wild, higher neater (0.75)");
        sub.add_option("--x-height", a->x_height, "x-height in mm (2.5)");
        sub.add_option("--line-pitch", a->line_pitch, "mm between lines (4 x-heights)");
