@@ -33,10 +33,11 @@ struct AdaptArgs {
   synth::rnn::AdaptOptions options;
   std::string samples_dir, database = "penscript.db", trainable = "top";
   bool no_augment = false;
+  double x_height = 0;  // of the samples in their units, when known; 0: estimated from the ink
 };
 
 // Every *.json in `dir` (sorted by name): ink JSON files, each with its "text".
-std::vector<synth::rnn::StyleSample> samples_from_dir(const std::string& dir) {
+std::vector<synth::rnn::StyleSample> samples_from_dir(const std::string& dir, double x_height) {
   namespace fs = std::filesystem;
   if (!fs::is_directory(dir)) throw std::invalid_argument("no such folder of samples: " + dir);
   std::vector<fs::path> files;
@@ -50,6 +51,7 @@ std::vector<synth::rnn::StyleSample> samples_from_dir(const std::string& dir) {
     s.ink = ink::load_json(f.string());  // FormatError names the file
     s.text = s.ink.text;
     s.label = f.string();
+    s.x_height = x_height;
     samples.push_back(std::move(s));
   }
   if (samples.empty())
@@ -97,7 +99,7 @@ int run_adapt(AdaptArgs& a) {
   o.augment = !a.no_augment;
   std::vector<synth::rnn::StyleSample> samples;
   if (!a.samples_dir.empty()) {
-    samples = samples_from_dir(a.samples_dir);
+    samples = samples_from_dir(a.samples_dir, a.x_height);
   } else {
 #ifdef PENSCRIPT_ADAPT_HAS_STORE
     samples = samples_from_db(a.database, o.style);
@@ -164,6 +166,9 @@ app::CommandRegistration adapt_command{
        sub.add_option("--patience", o.patience, "evaluations without improvement before stopping")
            ->capture_default_str();
        sub.add_flag("--no-augment", a->no_augment, "no slant/scale/speed jitter");
+       sub.add_option("--x-height", a->x_height,
+                      "the samples' x-height in their units, baseline at y = 0 (corpus lines: "
+                      "2.5); default: estimated from the ink");
        sub.add_option("--max-seconds", o.max_seconds, "time budget; the best so far is kept")
            ->capture_default_str();
        sub.add_option("--seed", o.seed, "held-out choice, jitter")->capture_default_str();
