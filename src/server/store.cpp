@@ -144,6 +144,33 @@ int64_t Store::add_sample(const std::string& style, const std::string& text,
   return sqlite3_last_insert_rowid(db_);
 }
 
+std::vector<int64_t> Store::add_samples(
+    const std::string& style, const std::vector<std::pair<std::string, std::string>>& text_ink) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  exec("BEGIN");
+  std::vector<int64_t> ids;
+  try {
+    for (const auto& [text, ink] : text_ink) {
+      Statement s(db_, "INSERT INTO samples(style, text, ink) VALUES(?, ?, ?)");
+      s.bind(1, style).bind(2, text).bind(3, ink).step();
+      ids.push_back(sqlite3_last_insert_rowid(db_));
+    }
+    exec("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+  return ids;
+}
+
+std::optional<SampleRecord> Store::sample(int64_t id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement s(db_, "SELECT id, style, text, ink, created FROM samples WHERE id = ?");
+  s.bind(1, id);
+  if (!s.step()) return std::nullopt;
+  return SampleRecord{s.integer(0), s.text(1), s.text(2), s.text(3), s.text(4)};
+}
+
 std::vector<SampleRecord> Store::samples(const std::string& style) {
   std::lock_guard<std::mutex> lock(mutex_);
   Statement s(db_, "SELECT id, style, text, ink, created FROM samples WHERE style = ? ORDER BY id");

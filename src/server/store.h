@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 struct sqlite3;
@@ -63,7 +64,11 @@ class Store {
 
   int64_t add_sample(const std::string& style, const std::string& text,
                      const std::string& ink_json);
+  // Several lines at once, in one transaction: all of them are stored, or none (throws).
+  std::vector<int64_t> add_samples(
+      const std::string& style, const std::vector<std::pair<std::string, std::string>>& text_ink);
   std::vector<SampleRecord> samples(const std::string& style);
+  std::optional<SampleRecord> sample(int64_t id);
   std::vector<std::string> styles();
   bool delete_sample(int64_t id);
 

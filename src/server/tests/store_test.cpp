@@ -106,3 +106,17 @@ TEST(EventHub, PositionEventsCoalesceAndBacklogIsBounded) {
 }
 
 }  // namespace
+
+TEST(Store, SeveralSamplesAtOnceAndOneById) {
+  server::Store s(":memory:");
+  const std::vector<int64_t> ids = s.add_samples(
+      "ada", {{"one", R"({"strokes":[[[0,0]]]})"}, {"two", R"({"strokes":[[[1,1]]]})"}});
+  ASSERT_EQ(ids.size(), 2u);
+  EXPECT_EQ(s.samples("ada").size(), 2u);
+  auto two = s.sample(ids[1]);
+  ASSERT_TRUE(two.has_value());
+  EXPECT_EQ(two->text, "two");
+  EXPECT_EQ(two->style, "ada");
+  EXPECT_FALSE(s.sample(ids[1] + 100).has_value());
+  EXPECT_TRUE(s.add_samples("ada", {}).empty());
+}
