@@ -3,13 +3,15 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(SQLite3 REQUIRED)
 
 # The parts of the server with no machine behind them: request guards, events, storage, the Z fit.
-add_library(penscript_server_base http_guard.cpp event_hub.cpp store.cpp z_fit.cpp)
+add_library(penscript_server_base http_guard.cpp event_hub.cpp store.cpp z_fit.cpp samples.cpp)
 target_include_directories(penscript_server_base PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(penscript_server_base PUBLIC SQLite::SQLite3 penscript_machine Threads::Threads
-                                            PRIVATE penscript_warnings)
+                                            penscript_ink PRIVATE penscript_corpus
+                                            nlohmann_json::nlohmann_json penscript_warnings)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/session.cpp)
-  add_library(penscript_server server.cpp session.cpp drawing_library.cpp drawing_pages.cpp)
+  add_library(penscript_server server.cpp session.cpp drawing_library.cpp drawing_pages.cpp
+                              styles.cpp)
   target_link_libraries(penscript_server PUBLIC penscript_server_base PkgConfig::HTTPLIB
                         nlohmann_json::nlohmann_json penscript_link penscript_vm penscript_text
                         penscript_synth penscript_plot PRIVATE penscript_warnings)
@@ -17,10 +19,11 @@ endif()
 
 if(BUILD_TESTING)
   penscript_test(server_base_tests SOURCES tests/http_guard_test.cpp tests/store_test.cpp
-                 tests/z_fit_test.cpp LIBS penscript_server_base)
+                 tests/z_fit_test.cpp tests/samples_test.cpp LIBS penscript_server_base)
   if(TARGET penscript_server)
     penscript_test(server_api_tests SOURCES tests/api_test.cpp LIBS penscript_server)
     penscript_test(server_drawing_tests SOURCES tests/drawing_api_test.cpp LIBS penscript_server)
+    penscript_test(server_styles_api_tests SOURCES tests/styles_api_test.cpp LIBS penscript_server)
   endif()
 endif()
 
@@ -41,5 +44,19 @@ if(BUILD_TESTING AND PENSCRIPT_NODE AND TARGET penscript_server
                                          ${PROJECT_SOURCE_DIR}/tests/browser/drawings.test.mjs
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(browser_drawings PROPERTIES TIMEOUT 300 ENVIRONMENT
+                       "PENSCRIPT_BIN=${PROJECT_BINARY_DIR}/penscript;PENSCRIPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
+
+# The Styles page: its prompt lines cover every character (node only), and capture in the browser.
+if(BUILD_TESTING AND PENSCRIPT_NODE)
+  add_test(NAME web_prompts COMMAND ${PENSCRIPT_NODE} --test
+                                    ${PROJECT_SOURCE_DIR}/tests/browser/prompts.test.mjs)
+endif()
+if(BUILD_TESTING AND PENSCRIPT_NODE AND TARGET penscript_server
+   AND EXISTS ${PROJECT_SOURCE_DIR}/tests/browser/capture.test.mjs)
+  add_test(NAME browser_capture COMMAND ${PENSCRIPT_NODE} --test
+                                        ${PROJECT_SOURCE_DIR}/tests/browser/capture.test.mjs
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(browser_capture PROPERTIES TIMEOUT 300 ENVIRONMENT
                        "PENSCRIPT_BIN=${PROJECT_BINARY_DIR}/penscript;PENSCRIPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()

@@ -143,6 +143,14 @@ std::vector<ink::Ink> read_sample_file(const std::string& file_name, const std::
     } catch (const synth::corpus::CorpusError& e) {
       throw SampleError(e.what());
     }
+    size_t text_lines = 0;
+    for (size_t at = content.find("<TextLine"); at != std::string::npos;
+         at = content.find("<TextLine", at + 1))
+      ++text_lines;
+    if (text_lines > 1) {
+      throw SampleError(file_name + ": the file holds " + std::to_string(text_lines) +
+                        " lines of a form; import IAM-OnDB's line-stroke files, one line each");
+    }
     ink.text = text.empty() ? iam_text_line(content) : text;
     if (ink.text.empty()) {
       throw SampleError(

@@ -41,8 +41,8 @@ void check_sample(const ink::Ink& ink, const SampleRules& rules = {});
 // - the project's ink JSON, one line ({"text", "strokes"}), or a list of them: a JSON array, or
 //   {"samples": [...]} as export_samples() writes;
 // - IAM-OnDB line-stroke XML (<StrokeSet>), scaled to an x-height of 2.5 mm with the baseline at
-//   y = 0. The file does not hold its text: it is `text`, or the file's
-//   <TextLine text="..."> when it has one (IAM-OnDB's original XML does).
+//   y = 0. A line-stroke file does not hold its text: it is `text`, or the file's one
+//   <TextLine text="..."> when it has one (a form with several is refused).
 // `text`, when given, also replaces the text of a single ink JSON line that has none.
 // Throws SampleError naming the file and what is wrong. Does not check_sample() the lines.
 std::vector<ink::Ink> read_sample_file(const std::string& file_name, const std::string& content,

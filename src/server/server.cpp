@@ -12,9 +12,11 @@
 #include "api_error.h"
 #include "drawing_library.h"
 #include "event_hub.h"
+#include "http_json.h"
 #include "machine/profile.h"
 #include "session.h"
 #include "store.h"
+#include "styles.h"
 
 namespace server {
 
@@ -27,6 +29,7 @@ struct Server::Impl {
   std::unique_ptr<Store> store;
   EventHub hub;
   std::unique_ptr<Session> session;
+  std::unique_ptr<Styles> styles;
   std::thread thread;
   int bound_port = 0;
 
@@ -42,25 +45,6 @@ struct Server::Impl {
 };
 
 namespace {
-
-void send_json(httplib::Response& res, const json& body, int status = 200) {
-  res.status = status;
-  res.set_content(body.dump(), "application/json");
-}
-
-void send_error(httplib::Response& res, int status, const std::string& message, int line = 0) {
-  json body = {{"error", message}};
-  if (line > 0) body["line"] = line;
-  send_json(res, body, status);
-}
-
-json parse_body(const httplib::Request& req) {
-  if (req.body.empty()) return json::object();
-  json body = json::parse(req.body, nullptr, false);
-  if (body.is_discarded()) throw ApiError(400, "the request body is not valid JSON");
-  if (!body.is_object()) throw ApiError(400, "the request body must be a JSON object");
-  return body;
-}
 
 std::string content_type_for(const std::string& path) {
   auto ends = [&](const char* ext) {
@@ -165,21 +149,16 @@ void Server::Impl::routes() {
     }
     return json{{"jobs", jobs}};
   });
-  get("/api/styles", [this] {
-    json styles = json::array();
-    for (const std::string& name : store->styles()) {
-      styles.push_back({{"style", name}, {"samples", store->samples(name).size()}});
-    }
-    return json{{"styles", styles}};
-  });
+  add_style_routes(http, *styles);
   get("/api/drawings", [this] { return session->drawings().list(); });
   post("/api/drawings", [this](const json& b) { return session->drawings().upload(b); });
   http.Delete(R"(/api/drawings/(\d{1,18}))",
               [this](const httplib::Request& req, httplib::Response& res) {
                 send_json(res, session->drawings().remove(std::stoll(req.matches[1].str())));
               });
-  post("/api/preview", [this](const json& b) { return session->preview(b); });
-  post("/api/write", [this](const json& b) { return session->write(b); });
+  post("/api/preview",
+       [this](const json& b) { return session->preview(styles->resolve_style(b)); });
+  post("/api/write", [this](const json& b) { return session->write(styles->resolve_style(b)); });
   post("/api/job/pause", [this](const json&) { return session->pause(); });
   post("/api/job/resume", [this](const json&) { return session->resume(); });
   post("/api/job/stop", [this](const json&) { return session->stop(); });
@@ -219,6 +198,7 @@ Server::Server(ServerOptions options) : impl_(std::make_unique<Impl>()) {
   if (impl_->options.web_root.empty()) impl_->options.web_root = machine::data_dir() + "/web";
   impl_->store = std::make_unique<Store>(impl_->options.database);
   impl_->session = std::make_unique<Session>(impl_->options, *impl_->store, impl_->hub);
+  impl_->styles = std::make_unique<Styles>(*impl_->store, impl_->hub, impl_->options.styles_dir);
   impl_->http.set_payload_max_length(
       std::max(impl_->options.max_body_bytes, impl_->upload_body_limit()));
   impl_->http.set_read_timeout(10, 0);

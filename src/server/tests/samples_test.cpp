@@ -149,6 +149,12 @@ TEST(SampleFile, IamOnDbXmlIsScaledAndNeedsItsText) {
       "</TextLine></Transcription>" +
       xml.substr(xml.find("<StrokeSet>"));
   EXPECT_EQ(server::read_sample_file("b.xml", with_text)[0].text, "Ada & Bob");
+  // A whole form (several text lines over one stroke set) is not one line.
+  const std::string form =
+      "<Transcription><TextLine text=\"one\"/><TextLine text=\"two\"/>"
+      "</Transcription>" +
+      xml;
+  EXPECT_THROW(server::read_sample_file("form.xml", form), SampleError);
 }
 
 TEST(SampleFile, BrokenFilesAreNamed) {

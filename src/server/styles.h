@@ -1,0 +1,50 @@
+// The Styles page's server side: a named style's handwriting samples (capture, list, delete,
+// import, export), priming the network from one of them, and (src/server/adapt_job.h) post-training
+// on them. The routes are registered by add_style_routes(); docs/web.md lists them.
+#pragma once
+#include <httplib.h>
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace server {
+
+class Store;
+class EventHub;
+
+class Styles {
+ public:
+  // `styles_dir`: where adapted style files go ("": the network's styles folder).
+  Styles(Store& store, EventHub& hub, const std::string& styles_dir = "");
+  ~Styles();
+  Styles(const Styles&) = delete;
+  Styles& operator=(const Styles&) = delete;
+
+  nlohmann::json list();                              // every style, its lines' ids and texts
+  nlohmann::json samples(const std::string& style);   // the lines with their ink
+  nlohmann::json add(const nlohmann::json& request);  // {style, text, strokes}: checked, stored
+  nlohmann::json remove(int64_t id);
+  nlohmann::json import_file(const nlohmann::json& request);  // {style, name, content, text?}
+  std::string export_style(const std::string& style);         // export_samples() of the style
+  std::string sample_ink(int64_t id);                         // one line's ink JSON
+
+  // A write or preview request whose style is "sample:<id>" (the network primed from that stored
+  // line) or an adapted stored style, with the style replaced by the file the engine reads; any
+  // other request unchanged.
+  nlohmann::json resolve_style(const nlohmann::json& request);
+
+  // Post-training the network on a style's lines (adapt_job.h), where the build has it.
+  bool can_adapt() const;
+  nlohmann::json adapt(const nlohmann::json& request);  // {style, steps?}
+  nlohmann::json adapt_cancel();
+  nlohmann::json adapt_status();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+void add_style_routes(httplib::Server& http, Styles& styles);
+
+}  // namespace server
