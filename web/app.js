@@ -231,7 +231,7 @@ async function init() {
     const sel = $('#engine');
     r.engines.forEach((n) => { const o = document.createElement('option'); o.value = o.textContent = n; sel.appendChild(o); });
     sel.value = r.default;
-    (r.styles || []).forEach((n) => { const o = document.createElement('option'); o.value = o.textContent = n; $('#style').appendChild(o); });
+    // The stored styles' lines are offered by capture.js, as the network primed from one of them.
   } catch (e) { message(e.message, true); }
   refreshStatus();
   refreshPorts();
