@@ -184,23 +184,10 @@ const capture = (() => {
   // The Write page's style menu: the network primed from one stored line of a style.
   function fillWriteStyles() {
     const sel = $('#style');
-    sel.querySelectorAll('optgroup.primed, optgroup.adapted').forEach((g) => g.remove());
+    sel.querySelectorAll('optgroup.primed').forEach((g) => g.remove());
     if ($('#engine').value !== 'rnn') {
       if (sel.selectedIndex < 0) sel.value = '';
       return;
-    }
-    const adapted = styles.filter((s) => s.adapted);
-    if (adapted.length) {
-      const g = document.createElement('optgroup');
-      g.className = 'adapted';
-      g.label = 'adapted to your handwriting';
-      for (const s of adapted) {
-        const o = document.createElement('option');
-        o.value = s.style;
-        o.textContent = `${s.style}: adapted network`;
-        g.appendChild(o);
-      }
-      sel.appendChild(g);
     }
     for (const s of styles) {
       const g = document.createElement('optgroup');
@@ -361,5 +348,5 @@ const capture = (() => {
   }
 
   init();
-  return { refresh, problem, currentStyle: () => style };
+  return { refresh, problem };
 })();

@@ -198,7 +198,7 @@ Server::Server(ServerOptions options) : impl_(std::make_unique<Impl>()) {
   if (impl_->options.web_root.empty()) impl_->options.web_root = machine::data_dir() + "/web";
   impl_->store = std::make_unique<Store>(impl_->options.database);
   impl_->session = std::make_unique<Session>(impl_->options, *impl_->store, impl_->hub);
-  impl_->styles = std::make_unique<Styles>(*impl_->store, impl_->hub, impl_->options.styles_dir);
+  impl_->styles = std::make_unique<Styles>(*impl_->store, impl_->hub);
   impl_->http.set_payload_max_length(
       std::max(impl_->options.max_body_bytes, impl_->upload_body_limit()));
   impl_->http.set_read_timeout(10, 0);

@@ -24,9 +24,6 @@ struct ServerOptions {
   size_t max_body_bytes = 1 << 20;      // larger requests are refused with 413
   size_t max_text_chars = 20000;        // longer texts are refused with 413
   size_t max_drawing_bytes = 4u << 20;  // an uploaded SVG or G-code file; larger: 413
-
-  // Where adapted styles go (Styles page, Adapt); empty: the network's, data_dir()/models/styles.
-  std::string styles_dir;
 };
 
 class Server {

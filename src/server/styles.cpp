@@ -12,9 +12,6 @@
 #include "samples.h"
 #include "store.h"
 #include "synth/engine.h"
-#ifdef PENSCRIPT_SERVER_HAVE_ADAPT
-#include "adapt_job.h"
-#endif
 
 namespace server {
 
@@ -54,22 +51,10 @@ struct Styles::Impl {
   Store& store;
   EventHub& hub;
   fs::path priming_dir;  // files the network is primed from, one per stored line asked for
-#ifdef PENSCRIPT_SERVER_HAVE_ADAPT
-  AdaptJob adapt;
-  Impl(Store& s, EventHub& h, const std::string& dir) : store(s), hub(h), adapt(s, h, dir) {}
-  std::string adapted_file(const std::string& style) {
-    return adapt.style_file(style);
-  }
-#else
-  Impl(Store& s, EventHub& h, const std::string&) : store(s), hub(h) {}
-  std::string adapted_file(const std::string&) {
-    return "";
-  }
-#endif
+  Impl(Store& s, EventHub& h) : store(s), hub(h) {}
 };
 
-Styles::Styles(Store& store, EventHub& hub, const std::string& styles_dir)
-    : impl_(std::make_unique<Impl>(store, hub, styles_dir)) {
+Styles::Styles(Store& store, EventHub& hub) : impl_(std::make_unique<Impl>(store, hub)) {
   impl_->priming_dir =
       fs::temp_directory_path() / ("penscript-priming-" + std::to_string(getpid()));
 }
@@ -85,10 +70,7 @@ json Styles::list() {
     json lines = json::array();
     for (const SampleRecord& r : impl_->store.samples(name))
       lines.push_back({{"id", r.id}, {"text", r.text}});
-    styles.push_back({{"style", name},
-                      {"samples", lines.size()},
-                      {"lines", lines},
-                      {"adapted", !impl_->adapted_file(name).empty()}});
+    styles.push_back({{"style", name}, {"samples", lines.size()}, {"lines", lines}});
   }
   return {{"styles", styles}};
 }
@@ -172,15 +154,7 @@ json Styles::resolve_style(const json& request) {
                                  ? request["engine"].get<std::string>()
                                  : synth::default_engine_name();
   static const std::string prefix = "sample:";
-  if (style.rfind(prefix, 0) != 0) {
-    // A stored style that was adapted: the network writes with its style file.
-    if (engine != "rnn" || style.empty() || style.find('/') != std::string::npos) return request;
-    const std::string file = impl_->adapted_file(style);
-    if (file.empty()) return request;
-    json resolved = request;
-    resolved["style"] = file;
-    return resolved;
-  }
+  if (style.rfind(prefix, 0) != 0) return request;
   if (engine != "rnn")
     throw ApiError(
         400, "priming from a stored line needs the network engine (rnn), not '" + engine + "'");
@@ -203,39 +177,6 @@ json Styles::resolve_style(const json& request) {
   json resolved = request;
   resolved["style"] = file.string();
   return resolved;
-}
-
-bool Styles::can_adapt() const {
-#ifdef PENSCRIPT_SERVER_HAVE_ADAPT
-  return true;
-#else
-  return false;
-#endif
-}
-
-json Styles::adapt(const json& request) {
-#ifdef PENSCRIPT_SERVER_HAVE_ADAPT
-  return impl_->adapt.start(request);
-#else
-  (void)request;
-  throw ApiError(501, "this build cannot adapt the network (no libtorch)");
-#endif
-}
-
-json Styles::adapt_cancel() {
-#ifdef PENSCRIPT_SERVER_HAVE_ADAPT
-  return impl_->adapt.cancel();
-#else
-  throw ApiError(501, "this build cannot adapt the network (no libtorch)");
-#endif
-}
-
-json Styles::adapt_status() {
-#ifdef PENSCRIPT_SERVER_HAVE_ADAPT
-  return impl_->adapt.status();
-#else
-  throw ApiError(501, "this build cannot adapt the network (no libtorch)");
-#endif
 }
 
 void add_style_routes(httplib::Server& http, Styles& styles) {
@@ -266,17 +207,6 @@ void add_style_routes(httplib::Server& http, Styles& styles) {
              res.set_header("Content-Disposition",
                             "attachment; filename=\"sample-" + std::to_string(id) + ".json\"");
            });
-  if (styles.can_adapt()) {
-    http.Get("/api/adapt", [&styles](const httplib::Request&, httplib::Response& res) {
-      send_json(res, styles.adapt_status());
-    });
-    http.Post("/api/adapt", [&styles](const httplib::Request& req, httplib::Response& res) {
-      send_json(res, styles.adapt(parse_body(req)));
-    });
-    http.Post("/api/adapt/cancel", [&styles](const httplib::Request&, httplib::Response& res) {
-      send_json(res, styles.adapt_cancel());
-    });
-  }
   http.Delete(R"(/api/samples/(\d+))",
               [&styles](const httplib::Request& req, httplib::Response& res) {
                 send_json(res, styles.remove(std::stoll(req.matches[1].str())));

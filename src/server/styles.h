@@ -1,6 +1,6 @@
 // The Styles page's server side: a named style's handwriting samples (capture, list, delete,
-// import, export), priming the network from one of them, and (src/server/adapt_job.h) post-training
-// on them. The routes are registered by add_style_routes(); docs/web.md lists them.
+// import, export) and priming the network from one of them. The routes are registered by
+// add_style_routes(); docs/web.md lists them.
 #pragma once
 #include <httplib.h>
 
@@ -15,8 +15,7 @@ class EventHub;
 
 class Styles {
  public:
-  // `styles_dir`: where adapted style files go ("": the network's styles folder).
-  Styles(Store& store, EventHub& hub, const std::string& styles_dir = "");
+  Styles(Store& store, EventHub& hub);
   ~Styles();
   Styles(const Styles&) = delete;
   Styles& operator=(const Styles&) = delete;
@@ -30,15 +29,8 @@ class Styles {
   std::string sample_ink(int64_t id);                         // one line's ink JSON
 
   // A write or preview request whose style is "sample:<id>" (the network primed from that stored
-  // line) or an adapted stored style, with the style replaced by the file the engine reads; any
-  // other request unchanged.
+  // line), with the style replaced by the file the engine reads; any other request unchanged.
   nlohmann::json resolve_style(const nlohmann::json& request);
-
-  // Post-training the network on a style's lines (adapt_job.h), where the build has it.
-  bool can_adapt() const;
-  nlohmann::json adapt(const nlohmann::json& request);  // {style, steps?}
-  nlohmann::json adapt_cancel();
-  nlohmann::json adapt_status();
 
  private:
   struct Impl;
