@@ -280,7 +280,7 @@ std::vector<JobEntry> Journal::recent(int limit) {
 }
 
 std::optional<JobEntry> Journal::last_resumable() {
-  std::vector<JobEntry> found = query("WHERE state NOT IN ('done', 'discarded')", 0, 1);
+  std::vector<JobEntry> found = query("WHERE state NOT IN ('done', 'discarded', 'running')", 0, 1);
   if (found.empty()) return std::nullopt;
   return std::move(found.front());
 }

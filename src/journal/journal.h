@@ -96,7 +96,7 @@ class Journal {
   std::optional<JobEntry> job(int64_t id);
   machine::Job page_job(int64_t id, size_t page);  // throws JournalError
   std::vector<JobEntry> recent(int limit);
-  // The most recent resumable job, if any.
+  // The most recent job that can be resumed now (not done, not discarded, not running), if any.
   std::optional<JobEntry> last_resumable();
 
  private:

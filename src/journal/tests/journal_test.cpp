@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "journal/progress_writer.h"
+#include "journal/resume_check.h"
 
 namespace {
 
@@ -175,6 +176,31 @@ TEST(ProgressWriter, WritesAtStrokeEndsAndNeverAhead) {
   EXPECT_EQ(j.job(id)->pages[0].sent, 12u);
   w.done(99);  // more than the page has: clamped
   EXPECT_EQ(j.job(id)->pages[0].done, 12u);
+}
+
+TEST(ResumeCheck, SaysWhyAJobCannotBeResumed) {
+  journal::Journal j(":memory:");
+  const std::string profile = R"({"name":"m","pen":{"up_z_mm":8,"down_z_mm":10.4}})";
+  const int64_t id = j.begin(R"({"text":"Dear friend,\nthis letter"})", profile, {small_job(2)});
+  j.save_progress(id, 0, {8, 4, 4, 3});
+  auto e = j.job(id);
+  EXPECT_NE(journal::resume_refusal(*e, profile).find("being written right now"),
+            std::string::npos);
+  j.set_state(id, journal::kInterrupted, "the machine restarted");
+  e = j.job(id);
+  EXPECT_EQ(journal::resume_refusal(*e, profile), "");
+  const std::string moved = R"({"name":"m","pen":{"up_z_mm":7,"down_z_mm":10.4}})";
+  EXPECT_EQ(journal::profile_differences(profile, moved), std::vector<std::string>{"/pen/up_z_mm"});
+  const std::string why = journal::resume_refusal(*e, moved);
+  EXPECT_NE(why.find("profile changed since job 1"), std::string::npos) << why;
+  EXPECT_NE(why.find("/pen/up_z_mm"), std::string::npos) << why;
+  const std::string line = journal::describe(*e);
+  EXPECT_NE(line.find("job 1 (interrupted"), std::string::npos) << line;
+  EXPECT_NE(line.find("\"Dear friend, this letter\""), std::string::npos) << line;
+  EXPECT_NE(line.find("3 of 8 moves done: the machine restarted"), std::string::npos) << line;
+  j.set_state(id, journal::kDone);
+  EXPECT_NE(journal::resume_refusal(*j.job(id), profile).find("finished"), std::string::npos);
+  EXPECT_THROW(journal::profile_differences("{", profile), journal::JournalError);
 }
 
 }  // namespace
