@@ -7,11 +7,16 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "command.h"
 #include "ink/ink_json.h"
 #include "ink/ink_svg.h"
+#include "journal/journal.h"
+#include "journal/progress_writer.h"
+#include "journal/resume_check.h"
 #include "link/posix_io.h"
 #include "link/serial_port.h"
 #include "link/streamer.h"
@@ -19,6 +24,7 @@
 #include "machine/job_json.h"
 #include "machine/job_time.h"
 #include "machine/preview.h"
+#include "machine/resume.h"
 #include "machine/transform.h"
 #include "synth/engine.h"
 #include "text/layout.h"
@@ -46,6 +52,9 @@ struct WriteArgs {
   bool dry_run = false, show_travel = false, servo = false;
   std::string svg, gcode, ink_file, trace_file, job_file;
   int only_page = 0;
+  std::string journal_path;  // empty: journal::Journal::default_path()
+  std::string resume_job;    // empty: the last interrupted job
+  int64_t discard = 0;
 };
 
 std::atomic<bool> g_cancel{false};
@@ -151,7 +160,29 @@ struct PageJob {
   ink::Ink intended;  // page mm, as laid out
   machine::Job job;
   double estimate_s = 0;
+  size_t page = 0;   // of the text, for messages and file names
+  size_t first = 0;  // moves already completed (a resumed page continues from there)
 };
+
+// Where a run's progress is journaled: the job and its pages, in order of `jobs`.
+struct JournalRun {
+  journal::Journal* journal = nullptr;
+  int64_t id = 0;
+  std::vector<size_t> pages;  // journal page of each streamed PageJob
+  journal::PageProgress start(size_t k) const {
+    const auto e = journal->job(id);
+    return e && pages[k] < e->pages.size() ? e->pages[pages[k]] : journal::PageProgress{};
+  }
+};
+
+// The journal's word for how a page ended. A stop the user or the machine asked for lifted the
+// pen; anything else (a reset, a lost port, an alarm) left the machine's position unknown.
+const char* journal_state(link::StreamResult::Outcome outcome) {
+  using O = link::StreamResult::Outcome;
+  if (outcome == O::kDone) return journal::kDone;
+  if (outcome == O::kCancelled || outcome == O::kRefused) return journal::kStopped;
+  return journal::kInterrupted;
+}
 
 void print_summary(size_t i, size_t n, const text::PageInk& page, const PageJob& pj) {
   const machine::JobSummary s = pj.job.summary();
@@ -163,7 +194,7 @@ void print_summary(size_t i, size_t n, const text::PageInk& page, const PageJob&
 }
 
 int stream_pages(const WriteArgs& a, const machine::Profile& profile, std::vector<PageJob>& jobs,
-                 double page_w, double page_h) {
+                 size_t pages, double page_w, double page_h, const JournalRun& jr) {
   std::unique_ptr<link::SerialPort> port;
 #ifdef PENSCRIPT_WRITE_HAS_VM
   std::unique_ptr<vm::PtyServer> server;
@@ -194,18 +225,36 @@ int stream_pages(const WriteArgs& a, const machine::Profile& profile, std::vecto
   g_cancel = false;
   std::signal(SIGINT, on_interrupt);
   int code = 0;
-  for (size_t i = 0; i < jobs.size() && code == 0; ++i) {
-    if (a.only_page && static_cast<size_t>(a.only_page) != i + 1) continue;
-    if (i > 0 && !a.vm && !a.only_page) {
+  std::string end_state = journal::kDone, end_message;
+  for (size_t k = 0; k < jobs.size() && code == 0; ++k) {
+    const size_t i = jobs[k].page;
+    if (k > 0 && !a.vm) {
       std::fprintf(stderr, "page %zu/%zu: put in a fresh sheet and press Enter (Ctrl-D to stop) ",
-                   i + 1, jobs.size());
+                   i + 1, pages);
       std::string line;
-      if (!std::getline(std::cin, line)) break;
+      if (!std::getline(std::cin, line)) {
+        end_state = journal::kStopped;
+        end_message = "no fresh sheet for page " + std::to_string(i + 1);
+        break;
+      }
     }
+    // A resumed page goes back pen-up to the first move not completed (machine/resume.h).
+    const machine::ResumePlan plan = machine::plan_resume(jobs[k].job, jobs[k].first, so.pen_up_z);
+    if (jobs[k].first > 0) {
+      const machine::Move& at =
+          jobs[k].job.moves[std::min(jobs[k].first, jobs[k].job.moves.size() - 1)];
+      std::fprintf(stderr,
+                   "page %zu/%zu: continuing at move %zu of %zu (stroke %d of %zu): pen-up to "
+                   "(%.1f, %.1f) mm, then the rest\n",
+                   i + 1, pages, jobs[k].first + 1, jobs[k].job.moves.size(), at.stroke + 1,
+                   jobs[k].job.strokes, jobs[k].job.page_x_mm(at), jobs[k].job.page_y_mm(at));
+    }
+    std::optional<journal::ProgressWriter> journaled;
+    if (jr.journal) journaled.emplace(*jr.journal, jr.id, jr.pages[k], jobs[k].job, jr.start(k));
     // Each page is its own job; a second page needs no second homing (the position is known).
     link::StreamOptions& page_options = streamer.options();
-    page_options.home = i == 0 || a.only_page;
-    page_options.move_time_s = machine::move_times_s(jobs[i].job, profile);
+    page_options.home = k == 0;
+    page_options.move_time_s = machine::move_times_s(plan.job, profile);
     for (double& t_s : page_options.move_time_s) t_s /= speed;  // in the link's (wall) time
 #ifdef PENSCRIPT_WRITE_HAS_VM
     uint64_t sim_start = 0;
@@ -216,10 +265,27 @@ int stream_pages(const WriteArgs& a, const machine::Profile& profile, std::vecto
       });
     }
 #endif
-    ProgressPrinter printer(i, jobs.size());
-    const link::StreamResult r = streamer.run(
-        jobs[i].job, [&](const link::Progress& p) { printer(p); }, &g_cancel);
+    ProgressPrinter printer(i, pages);
+    link::StreamResult r;
+    try {
+      r = streamer.run(
+          plan.job,
+          [&](const link::Progress& p) {
+            printer(p);
+            if (journaled) {
+              journaled->sent(plan.original_done(p.sent));
+              journaled->done(plan.original_done(p.done));
+            }
+          },
+          &g_cancel);
+    } catch (const link::LinkError& e) {
+      // The port went away or the machine stopped answering mid-job: what was completed is
+      // journaled, and the page can be resumed.
+      r.outcome = link::StreamResult::Outcome::kAlarm;
+      r.message = std::string("the link to the machine was lost: ") + e.what();
+    }
     printer.finish();
+    if (journaled) journaled->flush();
     const link::Progress& p = r.progress;
     double machine_s = p.elapsed_s * speed;
 #ifdef PENSCRIPT_WRITE_HAS_VM
@@ -232,39 +298,61 @@ int stream_pages(const WriteArgs& a, const machine::Profile& profile, std::vecto
     std::fprintf(
         stderr,
         "page %zu/%zu: %zu of %zu moves done in %s (machine time), %.1f mm drawn, %zu underruns\n",
-        i + 1, jobs.size(), p.done, p.total, clock_text(machine_s).c_str(), p.drawn_mm,
-        p.underruns);
+        i + 1, pages, p.done, p.total, clock_text(machine_s).c_str(), p.drawn_mm, p.underruns);
     if (r.outcome != link::StreamResult::Outcome::kDone) {
+      const size_t done = plan.original_done(p.done), total = jobs[k].job.moves.size();
       const std::string where = p.stroke < 0 ? "before the first stroke"
                                              : "in stroke " + std::to_string(p.stroke + 1) +
-                                                   " of " + std::to_string(jobs[i].job.strokes);
-      std::fprintf(stderr, "page %zu/%zu: %s; stopped after move %zu of %zu (%s)%s\n", i + 1,
-                   jobs.size(), r.message.c_str(), p.done, p.total, where.c_str(),
+                                                   " of " + std::to_string(jobs[k].job.strokes);
+      std::fprintf(stderr, "page %zu/%zu: %s; stopped after move %zu of %zu (%s)%s\n", i + 1, pages,
+                   r.message.c_str(), done, total, where.c_str(),
                    r.pen_lifted ? ", pen lifted" : "");
       code = r.outcome == link::StreamResult::Outcome::kCancelled ? 130 : 3;
+      end_state = journal_state(r.outcome);
+      end_message = r.message;
+      if (jr.journal) {
+        std::fprintf(stderr,
+                     "job %lld is in the journal (%s): `penscript write --resume %lld` and the "
+                     "same --port or --vm homes the machine and continues from move %zu\n",
+                     static_cast<long long>(jr.id), jr.journal->path().c_str(),
+                     static_cast<long long>(jr.id), done + 1);
+      }
     }
 #ifdef PENSCRIPT_WRITE_HAS_VM
     if (server) {
       ink::Ink trace = server->trace();
       if (!a.trace_file.empty()) {
-        ink::save_json(trace, page_path(a.trace_file, i, jobs.size()), false);
+        ink::save_json(trace, page_path(a.trace_file, i, pages), false);
       }
       if (!a.svg.empty()) {
         machine::PreviewOptions po;
         po.page_width_mm = page_w;
         po.page_height_mm = page_h;
-        po.underlay = &jobs[i].intended;
-        ink::save_svg(machine::preview_svg(trace, nullptr, po), page_path(a.svg, i, jobs.size()));
+        po.underlay = &jobs[k].intended;
+        ink::save_svg(machine::preview_svg(trace, nullptr, po), page_path(a.svg, i, pages));
       }
     }
 #endif
   }
   std::signal(SIGINT, SIG_DFL);
+  if (jr.journal) jr.journal->set_state(jr.id, end_state, end_message);
 #ifdef PENSCRIPT_WRITE_HAS_VM
   port.reset();
   if (server) server->stop();
 #endif
   return code;
+}
+
+// Streams, and records in the journal how it ended when it ends with an error.
+int stream_journaled(const WriteArgs& a, const machine::Profile& profile,
+                     std::vector<PageJob>& jobs, size_t pages, double page_w, double page_h,
+                     const JournalRun& jr) {
+  try {
+    return stream_pages(a, profile, jobs, pages, page_w, page_h, jr);
+  } catch (const std::exception& e) {
+    jr.journal->set_state(jr.id, journal::kFailed, e.what());
+    throw;
+  }
 }
 
 int run_write(const WriteArgs& a) {
@@ -318,6 +406,7 @@ int run_write(const WriteArgs& a) {
   std::vector<PageJob> jobs;
   for (size_t i = 0; i < n; ++i) {
     PageJob pj;
+    pj.page = i;
     pj.intended = layout.pages[i].ink;
     try {
       pj.job = transform.build_job(pj.intended);
@@ -349,7 +438,134 @@ int run_write(const WriteArgs& a) {
     }
   }
   if (a.dry_run) return 0;
-  return stream_pages(a, profile, jobs, size.width_mm, size.height_mm);
+  if (a.only_page) {
+    std::vector<PageJob> one;
+    one.push_back(std::move(jobs[static_cast<size_t>(a.only_page - 1)]));
+    jobs = std::move(one);
+  }
+
+  // Every job sent is journaled first, so that wherever it stops it can be resumed.
+  journal::Journal jn(a.journal_path.empty() ? journal::Journal::default_path() : a.journal_path);
+  nlohmann::json source = {{"command", "penscript write"},
+                           {"text", input},
+                           {"engine", engine->name()},
+                           {"style", a.style},
+                           {"seed", a.seed},
+                           {"bias", a.bias},
+                           {"size_mm", a.size},
+                           {"page", size.name},
+                           {"page_mm", {size.width_mm, size.height_mm}},
+                           {"margin_mm", a.margin},
+                           {"line_spacing_mm", a.line_spacing},
+                           {"align", a.align},
+                           {"chars_per_line", a.chars_per_line},
+                           {"pages", nlohmann::json::array()},
+                           {"of_pages", n}};
+  std::vector<machine::Job> page_jobs;
+  JournalRun jr;
+  jr.journal = &jn;
+  for (const PageJob& pj : jobs) {
+    source["pages"].push_back(pj.page + 1);
+    jr.pages.push_back(page_jobs.size());
+    page_jobs.push_back(pj.job);
+  }
+  jr.id = jn.begin(source.dump(), machine::profile_to_json(profile), page_jobs);
+  std::fprintf(stderr, "journal: job %lld in %s\n", static_cast<long long>(jr.id),
+               jn.path().c_str());
+  return stream_journaled(a, profile, jobs, n, size.width_mm, size.height_mm, jr);
+}
+
+// `penscript write --resume [JOB]`: the last interrupted (or the given) job from the journal,
+// continued after a fresh HOME from the first move not completed.
+int run_resume(const WriteArgs& a) {
+  if (!a.text.empty() || !a.file.empty()) {
+    throw std::invalid_argument("--resume continues a job from the journal: give it no text");
+  }
+  if (a.dry_run) throw std::invalid_argument("--resume writes on the machine: not with --dry-run");
+  if (!a.vm && a.port.empty()) {
+    throw std::invalid_argument("say where to continue: --port /dev/ttyACM0 or --vm");
+  }
+  if (a.vm && !a.port.empty()) throw std::invalid_argument("--vm and --port exclude each other");
+  const machine::Profile profile =
+      a.profile_file.empty() ? machine::default_profile() : machine::load_profile(a.profile_file);
+  journal::Journal jn(a.journal_path.empty() ? journal::Journal::default_path() : a.journal_path);
+  jn.settle_orphans();
+  std::optional<journal::JobEntry> entry;
+  if (a.resume_job.empty() || a.resume_job == "last") {
+    entry = jn.last_resumable();
+    if (!entry) {
+      std::string recent;
+      for (const journal::JobEntry& e : jn.recent(3)) recent += "\n  " + journal::describe(e);
+      throw std::runtime_error("nothing to resume: no interrupted or stopped job in " + jn.path() +
+                               (recent.empty() ? std::string() : "; the last jobs:" + recent));
+    }
+  } else {
+    int64_t id = 0;
+    try {
+      size_t used = 0;
+      id = std::stoll(a.resume_job, &used);
+      if (used != a.resume_job.size()) throw std::invalid_argument("");
+    } catch (const std::exception&) {
+      throw std::invalid_argument("--resume " + a.resume_job + ": a job number from the journal");
+    }
+    entry = jn.job(id);
+    if (!entry) throw std::runtime_error("no job " + a.resume_job + " in " + jn.path());
+  }
+  const std::string refusal = journal::resume_refusal(*entry, machine::profile_to_json(profile));
+  if (!refusal.empty()) throw std::runtime_error(refusal);
+  std::fprintf(stderr, "resuming %s\n", journal::describe(*entry).c_str());
+  if (!a.vm) {
+    std::fprintf(stderr,
+                 "the machine will home first (pen up, then to its switches): clear its way, leave "
+                 "the paper where it is, and press Enter (Ctrl-D gives up) ");
+    std::string line;
+    if (!std::getline(std::cin, line)) {
+      std::fprintf(stderr, "\nnot resumed; job %lld stays in the journal\n",
+                   static_cast<long long>(entry->id));
+      return 1;
+    }
+  }
+  const nlohmann::json source = nlohmann::json::parse(entry->source_json, nullptr, false);
+  double w = 148, h = 210;
+  if (source.is_object() && source.contains("page_mm") && source["page_mm"].is_array() &&
+      source["page_mm"].size() == 2) {
+    w = source["page_mm"][0].get<double>();
+    h = source["page_mm"][1].get<double>();
+  }
+  size_t of_pages = entry->pages.size();
+  if (source.is_object() && source.value("of_pages", 0) > 0) of_pages = source["of_pages"];
+  std::vector<PageJob> jobs;
+  JournalRun jr;
+  jr.journal = &jn;
+  jr.id = entry->id;
+  for (size_t p = entry->current_page(); p < entry->pages.size(); ++p) {
+    PageJob pj;
+    pj.job = jn.page_job(entry->id, p);
+    pj.intended = machine::job_to_ink(pj.job);
+    pj.first = entry->pages[p].done;
+    pj.page = p;
+    if (source.is_object() && source.contains("pages") && source["pages"].is_array() &&
+        p < source["pages"].size()) {
+      pj.page = source["pages"][p].get<size_t>() - 1;
+    }
+    jr.pages.push_back(p);
+    jobs.push_back(std::move(pj));
+  }
+  jn.set_state(entry->id, journal::kRunning);
+  return stream_journaled(a, profile, jobs, of_pages, w, h, jr);
+}
+
+int run_discard(const WriteArgs& a) {
+  journal::Journal jn(a.journal_path.empty() ? journal::Journal::default_path() : a.journal_path);
+  jn.settle_orphans();
+  const auto entry = jn.job(a.discard);
+  if (!entry) throw std::runtime_error("no job " + std::to_string(a.discard) + " in " + jn.path());
+  if (entry->state == journal::kRunning) {
+    throw std::runtime_error(journal::resume_refusal(*entry, entry->profile_json));
+  }
+  jn.set_state(entry->id, journal::kDiscarded, "discarded by the user");
+  std::fprintf(stderr, "discarded %s\n", journal::describe(*entry).c_str());
+  return 0;
 }
 
 const app::CommandRegistration kWrite{app::Command{
@@ -399,7 +615,19 @@ const app::CommandRegistration kWrite{app::Command{
                      "save the virtual machine's drawn trace (page mm, JSON)");
       sub.add_option("--job", a->job_file, "save the job in steps (JSON)");
       sub.add_option("--only-page", a->only_page, "write only page N of a longer text");
-      return [a] { return run_write(*a); };
+      sub.add_option("--journal", a->journal_path,
+                     "the job journal (default: $XDG_DATA_HOME/penscript/journal.db or "
+                     "~/.local/share/penscript/journal.db)");
+      sub.add_option("--resume", a->resume_job,
+                     "continue the last interrupted job (or job JOB) from the journal: the machine "
+                     "homes, then goes on from the first move not completed")
+          ->expected(0, 1);
+      sub.add_option("--discard", a->discard, "mark job JOB in the journal as not to be resumed");
+      return [a, &sub] {
+        if (a->discard) return run_discard(*a);
+        if (sub.count("--resume")) return run_resume(*a);
+        return run_write(*a);
+      };
     }}};
 
 }  // namespace
