@@ -102,6 +102,36 @@ $('#btn-pause').addEventListener('click', () => api('job/pause', {}).catch((e) =
 $('#btn-resume').addEventListener('click', () => api('job/resume', {}).catch((e) => message(e.message, true)));
 $('#btn-stop').addEventListener('click', () => api('job/stop', {}).catch((e) => message(e.message, true)));
 
+// A job from the journal that stopped before its end (a reset, a pulled cable, the server ended).
+let interruptedId = null;
+function showInterrupted(job, busy) {
+  const box = $('#interrupted');
+  interruptedId = job ? job.id : null;
+  box.hidden = !job;
+  if (!job) return;
+  const text = job.text ? `“${job.text.length > 60 ? job.text.slice(0, 60) + '…' : job.text}”, ` : '';
+  let line = `Job ${job.id} was ${job.state}: ${text}page ${job.page} of ${job.pages}, ` +
+    `${job.moves_done} of ${job.moves_total} moves done.`;
+  if (job.message) line += ` ${job.message}.`;
+  if (job.refusal) line += ` It cannot be resumed: ${job.refusal}.`;
+  $('#interrupted-text').textContent = line;
+  $('#btn-resume-job').disabled = busy || !!job.refusal;
+  $('#btn-discard-job').disabled = busy;
+}
+$('#btn-resume-job').addEventListener('click', async () => {
+  if (interruptedId === null) return;
+  if (!confirm('The machine will home first (pen up, then to its switches), then go back to where ' +
+               'the job stopped and continue. Leave the paper where it is. Go on?')) return;
+  try {
+    await api('interrupted/resume', {id: interruptedId});
+    message(`Resuming job ${interruptedId}: homing first…`);
+  } catch (e) { message(e.message, true); logError(e.message); }
+});
+$('#btn-discard-job').addEventListener('click', async () => {
+  if (interruptedId === null) return;
+  try { await api('interrupted/discard', {id: interruptedId}); refreshStatus(); } catch (e) { message(e.message, true); }
+});
+
 // The pen's live position, drawn over the preview page it is on.
 function drawPen(pos) {
   if (!pos || pos.page === undefined) return;
@@ -155,6 +185,7 @@ function showStatus(s) {
   }
   if (s.errors) { $('#errors').innerHTML = ''; s.errors.slice().reverse().forEach(logError); }
   showJob(s.job);
+  showInterrupted(s.interrupted, s.busy);
 }
 
 async function refreshStatus() {

@@ -14,14 +14,15 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/session.cpp)
                               styles.cpp)
   target_link_libraries(penscript_server PUBLIC penscript_server_base PkgConfig::HTTPLIB
                         nlohmann_json::nlohmann_json penscript_link penscript_vm penscript_text
-                        penscript_synth penscript_plot PRIVATE penscript_warnings)
+                        penscript_synth penscript_plot penscript_journal PRIVATE penscript_warnings)
 endif()
 
 if(BUILD_TESTING)
   penscript_test(server_base_tests SOURCES tests/http_guard_test.cpp tests/store_test.cpp
                  tests/z_fit_test.cpp tests/samples_test.cpp LIBS penscript_server_base)
   if(TARGET penscript_server)
-    penscript_test(server_api_tests SOURCES tests/api_test.cpp LIBS penscript_server)
+    penscript_test(server_api_tests SOURCES tests/api_test.cpp tests/interrupted_test.cpp
+                   LIBS penscript_server)
     penscript_test(server_drawing_tests SOURCES tests/drawing_api_test.cpp LIBS penscript_server)
     penscript_test(server_styles_api_tests SOURCES tests/styles_api_test.cpp LIBS penscript_server)
   endif()

@@ -162,6 +162,9 @@ void Server::Impl::routes() {
   post("/api/job/pause", [this](const json&) { return session->pause(); });
   post("/api/job/resume", [this](const json&) { return session->resume(); });
   post("/api/job/stop", [this](const json&) { return session->stop(); });
+  post("/api/interrupted/resume", [this](const json& b) { return session->resume_interrupted(b); });
+  post("/api/interrupted/discard",
+       [this](const json& b) { return session->discard_interrupted(b); });
   post("/api/home", [this](const json&) { return session->home(); });
   post("/api/jog", [this](const json& b) { return session->jog(b); });
   post("/api/origin", [this](const json& b) { return session->set_origin(b); });

@@ -6,15 +6,20 @@
 #include <cmath>
 #include <condition_variable>
 #include <deque>
+#include <optional>
 
 #include "api_error.h"
 #include "drawing_library.h"
 #include "drawing_pages.h"
 #include "event_hub.h"
+#include "journal/journal.h"
+#include "journal/progress_writer.h"
+#include "journal/resume_check.h"
 #include "link/serial_port.h"
 #include "link/streamer.h"
 #include "machine/job_time.h"
 #include "machine/preview.h"
+#include "machine/resume.h"
 #include "machine/transform.h"
 #include "store.h"
 #include "synth/engine.h"
@@ -58,7 +63,18 @@ struct PageJob {
   ink::Ink intended;
   machine::Job job;
   double estimate_s = 0;
+  size_t first = 0;         // moves already completed (a resumed page continues from there)
+  size_t journal_page = 0;  // its page in the job journal
 };
+
+// The journal's word for how a page ended: a stop asked for lifted the pen; anything else (a
+// reset, a lost port, an alarm) left the machine's position unknown.
+const char* journal_state(link::StreamResult::Outcome outcome) {
+  using O = link::StreamResult::Outcome;
+  if (outcome == O::kDone) return journal::kDone;
+  if (outcome == O::kCancelled || outcome == O::kRefused) return journal::kStopped;
+  return journal::kInterrupted;
+}
 
 struct Plan {
   std::vector<PageJob> pages;
@@ -80,6 +96,8 @@ struct Session::Impl {
   Store& store;
   EventHub& hub;
   DrawingLibrary drawings;
+  journal::Journal journal;    // the jobs' moves and progress, in the same SQLite file as the store
+  json interrupted = nullptr;  // the last job that can be resumed, as the Write page offers it
 
   std::mutex mu;  // the profile, the connection and everything about the current job
   machine::Profile profile;
@@ -100,12 +118,32 @@ struct Session::Impl {
   std::condition_variable wake;
 
   Impl(const ServerOptions& o, Store& s, EventHub& h)
-      : options(o), store(s), hub(h), drawings(s, drawing_limits(o)) {}
+      : options(o), store(s), hub(h), drawings(s, drawing_limits(o)), journal(o.database) {}
 
   static DrawingLimits drawing_limits(const ServerOptions& o) {
     DrawingLimits l;
     l.max_bytes = o.max_drawing_bytes;
     return l;
+  }
+
+  // What the Write page shows of the last job that can be resumed (null: none).
+  void refresh_interrupted() {  // mu held (or not yet shared)
+    const std::optional<journal::JobEntry> e = journal.last_resumable();
+    if (!e) {
+      interrupted = nullptr;
+      return;
+    }
+    const json source = json::parse(e->source_json, nullptr, false);
+    interrupted = {{"id", e->id},
+                   {"state", e->state},
+                   {"updated", e->updated},
+                   {"message", e->message},
+                   {"moves_done", e->moves_done()},
+                   {"moves_total", e->moves_total()},
+                   {"page", std::min(e->current_page() + 1, e->pages.size())},
+                   {"pages", e->pages.size()},
+                   {"text", source.is_object() ? source.value("text", "") : ""},
+                   {"refusal", journal::resume_refusal(*e, machine::profile_to_json(profile))}};
   }
 
   void load_profile() {
@@ -199,7 +237,8 @@ struct Session::Impl {
               {"busy", busy.load()},
               {"page_origin", {profile.page_offset_x_mm, profile.page_offset_y_mm}},
               {"errors", json(std::vector<std::string>(errors.begin(), errors.end()))},
-              {"job", job}};
+              {"job", job},
+              {"interrupted", interrupted}};
     if (streamer) s["position"] = position_json();
     return s;
   }
@@ -300,67 +339,100 @@ struct Session::Impl {
   }
 
   // Runs the jobs on the worker; `home` homes before the first. `record` is the job id in the
-  // store (0: a homing or a jog, not recorded).
-  void launch(std::vector<PageJob> pages, bool home, int64_t record, const std::string& kind) {
+  // store (0: a homing or a jog, not recorded), `journaled` its id in the journal (0: none);
+  // `done_already` counts the moves a resumed job completed before.
+  void launch(std::vector<PageJob> pages, bool home, int64_t record, const std::string& kind,
+              int64_t journaled = 0, size_t done_already = 0) {
     if (worker.joinable()) worker.join();
     busy = true;
     cancel = false;
     streamer->set_paused(false);
-    size_t total = 0;
-    for (const PageJob& pj : pages) total += pj.job.moves.size();
-    job = {{"id", record},    {"kind", kind},         {"state", "running"},
-           {"moves_done", 0}, {"moves_total", total}, {"message", ""}};
+    size_t total = done_already;
+    for (const PageJob& pj : pages) total += pj.job.moves.size() - pj.first;
+    job = {{"id", record},         {"kind", kind},
+           {"state", "running"},   {"moves_done", done_already},
+           {"moves_total", total}, {"message", ""}};
+    if (journaled) job["journal_id"] = journaled;
     publish_job();
-    worker = std::thread([this, pages = std::move(pages), home, record, total] {
-      run_worker(pages, home, record, total);
-    });
+    worker =
+        std::thread([this, pages = std::move(pages), home, record, total, journaled, done_already] {
+          run_worker(pages, home, record, total, journaled, done_already);
+        });
   }
 
-  void run_worker(const std::vector<PageJob>& pages, bool home, int64_t record, size_t total) {
+  void run_worker(const std::vector<PageJob>& pages, bool home, int64_t record, size_t total,
+                  int64_t journaled, size_t done_already) {
     const machine::Profile p = profile_copy();
     const double speed = vm_server ? options.vm_speed : 1.0;
-    size_t done_before = 0;
+    size_t done_before = done_already;
     std::string state = "done", message;
     auto last_store = std::chrono::steady_clock::now();
     try {
       for (size_t i = 0; i < pages.size() || (pages.empty() && i == 0); ++i) {
-        static const machine::Job kNothing;
-        const machine::Job& j = pages.empty() ? kNothing : pages[i].job;
+        static const PageJob kNothing;
+        const PageJob& page = pages.empty() ? kNothing : pages[i];
         link::StreamOptions& so = streamer->options();
+        // A resumed page goes back pen-up to the first move not completed (machine/resume.h).
+        const machine::ResumePlan plan = machine::plan_resume(page.job, page.first, so.pen_up_z);
+        const machine::Job& j = plan.job;
+        std::optional<journal::ProgressWriter> writer;
+        if (journaled) {
+          const auto e = journal.job(journaled);
+          writer.emplace(journal, journaled, page.journal_page, page.job,
+                         e && page.journal_page < e->pages.size() ? e->pages[page.journal_page]
+                                                                  : journal::PageProgress{});
+        }
         so.home = home && i == 0;
         so.move_time_s = machine::move_times_s(j, p);
         for (double& t : so.move_time_s) t /= speed;
-        const link::StreamResult r = streamer->run(
-            j,
-            [&](const link::Progress& pr) {
-              std::lock_guard<std::mutex> lock(mu);
-              job["moves_done"] = done_before + pr.done;
-              if (pr.remaining_s >= 0) job["eta_s"] = pr.remaining_s;
-              if (!streamer->paused() || job["state"] != "paused") {
-                job["state"] = streamer->paused() ? "paused" : "running";
-              }
-              publish_job();
-              if (pr.done > 0) {
-                const machine::Move& m = j.moves[pr.done - 1];
-                pos[0] = m.x;
-                pos[1] = m.y;
-                pos[2] = m.z;
-                hub.publish("position", json{{"page", i},
-                                             {"x_mm", j.page_x_mm(m)},
-                                             {"y_mm", j.page_y_mm(m)},
-                                             {"down", m.kind == machine::MoveKind::kDraw}}
-                                            .dump());
-              }
-              const auto now = std::chrono::steady_clock::now();
-              if (record && now - last_store > std::chrono::seconds(1)) {
-                last_store = now;
-                store.update_job(record, job["state"], done_before + pr.done);
-              }
-            },
-            &cancel);
-        done_before += r.progress.done;
+        size_t page_done = page.first;  // moves of the page's original job completed
+        link::StreamResult r;
+        try {
+          r = streamer->run(
+              j,
+              [&](const link::Progress& pr) {
+                if (writer) {
+                  writer->sent(plan.original_done(pr.sent));
+                  writer->done(plan.original_done(pr.done));
+                }
+                page_done = plan.original_done(pr.done);
+                std::lock_guard<std::mutex> lock(mu);
+                job["moves_done"] = done_before + page_done - page.first;
+                if (pr.remaining_s >= 0) job["eta_s"] = pr.remaining_s;
+                if (!streamer->paused() || job["state"] != "paused") {
+                  job["state"] = streamer->paused() ? "paused" : "running";
+                }
+                publish_job();
+                if (pr.done > 0) {
+                  const machine::Move& m = j.moves[pr.done - 1];
+                  pos[0] = m.x;
+                  pos[1] = m.y;
+                  pos[2] = m.z;
+                  hub.publish("position", json{{"page", i},
+                                               {"x_mm", j.page_x_mm(m)},
+                                               {"y_mm", j.page_y_mm(m)},
+                                               {"down", m.kind == machine::MoveKind::kDraw}}
+                                              .dump());
+                }
+                const auto now = std::chrono::steady_clock::now();
+                if (record && now - last_store > std::chrono::seconds(1)) {
+                  last_store = now;
+                  store.update_job(record, job["state"], done_before + page_done - page.first);
+                }
+              },
+              &cancel);
+        } catch (const link::LinkError& e) {
+          // The port went away or the machine stopped answering: resumable from the journal.
+          r.outcome = link::StreamResult::Outcome::kAlarm;
+          r.message = std::string("the link to the machine was lost: ") + e.what();
+        }
+        if (writer) writer->flush();
+        done_before += page_done - page.first;
         if (r.outcome != link::StreamResult::Outcome::kDone) {
-          state = r.outcome == link::StreamResult::Outcome::kCancelled ? "stopped" : "failed";
+          state = journal_state(r.outcome);
+          if (state == journal::kStopped && r.outcome != link::StreamResult::Outcome::kCancelled) {
+            state = "failed";  // refused by the machine: the store's word
+          }
           message = r.message + (r.pen_lifted ? " (pen lifted)" : "");
           break;
         }
@@ -376,7 +448,15 @@ struct Session::Impl {
     job["moves_done"] = state == "done" ? total : done_before;
     job.erase("eta_s");
     if (record) store.update_job(record, state, job["moves_done"], message);
-    if (state == "failed") add_error(message);
+    if (journaled) {
+      try {
+        journal.set_state(journaled, state, message);
+        refresh_interrupted();
+      } catch (const std::exception& e) {
+        add_error(std::string("the job journal: ") + e.what());
+      }
+    }
+    if (state == "failed" || state == "interrupted") add_error(message);
     try {
       poll_status();
     } catch (const std::exception& e) {
@@ -410,6 +490,10 @@ struct Session::Impl {
 Session::Session(const ServerOptions& options, Store& store, EventHub& hub)
     : impl_(std::make_unique<Impl>(options, store, hub)) {
   impl_->load_profile();
+  // No job runs yet: any left running ended with the server (a crash, a kill, a power cut).
+  impl_->journal.settle_orphans(true);
+  impl_->store.interrupt_unfinished();
+  impl_->refresh_interrupted();
 }
 
 Session::~Session() {
@@ -516,9 +600,74 @@ json Session::write(const json& request) {
   for (const PageJob& pj : plan.pages) total += pj.job.moves.size();
   const int64_t id = d.store.add_job(request.dump(), static_cast<int64_t>(total));
   d.store.update_job(id, "running", 0);
+  // Journaled first, so that wherever it stops it can be resumed.
+  json source = request;
+  source["store_job"] = id;
+  std::vector<machine::Job> jobs;
+  for (size_t i = 0; i < plan.pages.size(); ++i) {
+    jobs.push_back(plan.pages[i].job);
+    plan.pages[i].journal_page = i;
+  }
+  const int64_t journaled =
+      d.journal.begin(source.dump(), machine::profile_to_json(d.profile), jobs);
   // Home first unless the machine already knows where it is.
-  d.launch(std::move(plan.pages), !d.homed, id, "write");
-  return {{"job_id", id}, {"moves_total", total}};
+  d.launch(std::move(plan.pages), !d.homed, id, "write", journaled);
+  return {{"job_id", id}, {"journal_id", journaled}, {"moves_total", total}};
+}
+
+json Session::resume_interrupted(const json& request) {
+  Impl& d = *impl_;
+  const auto id = static_cast<int64_t>(number(request, "id", 0, 1, 9e15));
+  std::lock_guard<std::mutex> lock(d.mu);
+  d.require_idle_connection();
+  const std::optional<journal::JobEntry> e = d.journal.job(id);
+  if (!e) throw ApiError(404, "no job " + std::to_string(id) + " in the journal");
+  const std::string refusal = journal::resume_refusal(*e, machine::profile_to_json(d.profile));
+  if (!refusal.empty()) throw ApiError(409, refusal);
+  std::vector<PageJob> pages;
+  size_t done_already = 0;
+  for (size_t p = 0; p < e->pages.size(); ++p) {
+    if (p < e->current_page()) {
+      done_already += e->pages[p].total;
+      continue;
+    }
+    PageJob pj;
+    pj.job = d.journal.page_job(id, p);
+    pj.first = e->pages[p].done;
+    pj.journal_page = p;
+    done_already += pj.first;
+    pages.push_back(std::move(pj));
+  }
+  const json source = json::parse(e->source_json, nullptr, false);
+  const int64_t record = source.is_object() ? source.value("store_job", int64_t{0}) : 0;
+  if (record) d.store.update_job(record, "running", static_cast<int64_t>(e->moves_done()));
+  d.journal.set_state(id, journal::kRunning);
+  d.refresh_interrupted();
+  // The position was lost with the job: always home first (the UI asked the user's consent).
+  d.launch(std::move(pages), true, record, "resume", id, done_already);
+  return {{"journal_id", id},
+          {"job_id", record},
+          {"moves_done", e->moves_done()},
+          {"moves_total", e->moves_total()}};
+}
+
+json Session::discard_interrupted(const json& request) {
+  Impl& d = *impl_;
+  const auto id = static_cast<int64_t>(number(request, "id", 0, 1, 9e15));
+  std::lock_guard<std::mutex> lock(d.mu);
+  const std::optional<journal::JobEntry> e = d.journal.job(id);
+  if (!e) throw ApiError(404, "no job " + std::to_string(id) + " in the journal");
+  if (e->state == journal::kRunning) throw ApiError(409, "the job is running; stop it first");
+  d.journal.set_state(id, journal::kDiscarded, "discarded by the user");
+  const json source = json::parse(e->source_json, nullptr, false);
+  const int64_t record = source.is_object() ? source.value("store_job", int64_t{0}) : 0;
+  if (record) {
+    d.store.update_job(record, "discarded", static_cast<int64_t>(e->moves_done()),
+                       "discarded by the user");
+  }
+  d.refresh_interrupted();
+  d.hub.publish("status", d.status_json().dump());
+  return {{"discarded", id}};
 }
 
 DrawingLibrary& Session::drawings() {

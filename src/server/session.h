@@ -41,6 +41,10 @@ class Session {
   nlohmann::json fit_z(const nlohmann::json& request);
   nlohmann::json save_z(const nlohmann::json& request);
   DrawingLibrary& drawings();  // the uploaded drawings that previews and writes place
+  // An interrupted job from the journal ({"id": N}): continued after a fresh HOME from the first
+  // move not completed, or given up on.
+  nlohmann::json resume_interrupted(const nlohmann::json& request);
+  nlohmann::json discard_interrupted(const nlohmann::json& request);
 
  private:
   struct Impl;

@@ -115,6 +115,15 @@ void Store::update_job(int64_t id, const std::string& state, int64_t moves_done,
   s.bind(1, state).bind(2, moves_done).bind(3, message).bind(4, id).step();
 }
 
+int Store::interrupt_unfinished() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement s(db_,
+              "UPDATE jobs SET state = 'interrupted', message = 'the server stopped in the middle "
+              "of the job' WHERE state IN ('queued', 'running', 'paused')");
+  s.step();
+  return sqlite3_changes(db_);
+}
+
 std::optional<JobRecord> Store::job(int64_t id) {
   std::lock_guard<std::mutex> lock(mutex_);
   Statement s(db_,

@@ -22,7 +22,7 @@ struct JobRecord {
   int64_t id = 0;
   std::string created;       // UTC, ISO 8601
   std::string request_json;  // the write request as the API received it
-  std::string state;         // queued, running, paused, done, stopped, failed
+  std::string state;  // queued, running, paused, done, stopped, failed, interrupted, discarded
   int64_t moves_total = 0;
   int64_t moves_done = 0;
   std::string message;  // why it stopped or failed
@@ -60,6 +60,9 @@ class Store {
   void update_job(int64_t id, const std::string& state, int64_t moves_done,
                   const std::string& message = "");
   std::optional<JobRecord> job(int64_t id);
+  // Jobs left queued, running or paused by a server that ended mid-job become interrupted (run at
+  // start-up, when no job can be running); returns how many.
+  int interrupt_unfinished();
   std::vector<JobRecord> recent_jobs(int limit);
 
   int64_t add_sample(const std::string& style, const std::string& text,
