@@ -241,13 +241,14 @@ int stream_pages(const WriteArgs& a, const machine::Profile& profile, std::vecto
     // A resumed page goes back pen-up to the first move not completed (machine/resume.h).
     const machine::ResumePlan plan = machine::plan_resume(jobs[k].job, jobs[k].first, so.pen_up_z);
     if (jobs[k].first > 0) {
-      const machine::Move& at =
-          jobs[k].job.moves[std::min(jobs[k].first, jobs[k].job.moves.size() - 1)];
+      const machine::Job& job = jobs[k].job;
+      const machine::Move& from = job.moves[jobs[k].first - 1];  // where the next move starts
       std::fprintf(stderr,
                    "page %zu/%zu: continuing at move %zu of %zu (stroke %d of %zu): pen-up to "
                    "(%.1f, %.1f) mm, then the rest\n",
-                   i + 1, pages, jobs[k].first + 1, jobs[k].job.moves.size(), at.stroke + 1,
-                   jobs[k].job.strokes, jobs[k].job.page_x_mm(at), jobs[k].job.page_y_mm(at));
+                   i + 1, pages, jobs[k].first + 1, job.moves.size(),
+                   job.moves[jobs[k].first].stroke + 1, job.strokes, job.page_x_mm(from),
+                   job.page_y_mm(from));
     }
     std::optional<journal::ProgressWriter> journaled;
     if (jr.journal) journaled.emplace(*jr.journal, jr.id, jr.pages[k], jobs[k].job, jr.start(k));
@@ -266,24 +267,21 @@ int stream_pages(const WriteArgs& a, const machine::Profile& profile, std::vecto
     }
 #endif
     ProgressPrinter printer(i, pages);
-    link::StreamResult r;
-    try {
-      r = streamer.run(
-          plan.job,
-          [&](const link::Progress& p) {
-            printer(p);
-            if (journaled) {
-              journaled->sent(plan.original_done(p.sent));
-              journaled->done(plan.original_done(p.done));
-            }
-          },
-          &g_cancel);
-    } catch (const link::LinkError& e) {
-      // The port went away or the machine stopped answering mid-job: what was completed is
-      // journaled, and the page can be resumed.
-      r.outcome = link::StreamResult::Outcome::kAlarm;
-      r.message = std::string("the link to the machine was lost: ") + e.what();
-    }
+    // Each move's life goes to the journal, in the page's original numbering.
+    page_options.on_move = [&](long move, link::MoveEvent event) {
+      if (!journaled || move < 0) return;
+      const size_t n = plan.original_done(static_cast<size_t>(move) + 1);
+      if (event == link::MoveEvent::kSent) {
+        journaled->sent(n);
+      } else if (event == link::MoveEvent::kAccepted) {
+        journaled->accepted(n);
+      } else {
+        journaled->done(n);
+      }
+    };
+    const link::StreamResult r = streamer.run(
+        plan.job, [&](const link::Progress& p) { printer(p); }, &g_cancel);
+    page_options.on_move = nullptr;  // it refers to this page's plan and journal writer
     printer.finish();
     if (journaled) journaled->flush();
     const link::Progress& p = r.progress;
@@ -350,7 +348,7 @@ int stream_journaled(const WriteArgs& a, const machine::Profile& profile,
   try {
     return stream_pages(a, profile, jobs, pages, page_w, page_h, jr);
   } catch (const std::exception& e) {
-    jr.journal->set_state(jr.id, journal::kFailed, e.what());
+    if (jr.journal) jr.journal->set_state(jr.id, journal::kFailed, e.what());
     throw;
   }
 }
@@ -444,8 +442,17 @@ int run_write(const WriteArgs& a) {
     jobs = std::move(one);
   }
 
-  // Every job sent is journaled first, so that wherever it stops it can be resumed.
-  journal::Journal jn(a.journal_path.empty() ? journal::Journal::default_path() : a.journal_path);
+  // Every job sent is journaled first, so that wherever it stops it can be resumed. A default
+  // journal that cannot be opened (a read-only home) does not stop the writing; one asked for does.
+  std::unique_ptr<journal::Journal> jn;
+  try {
+    jn = std::make_unique<journal::Journal>(
+        a.journal_path.empty() ? journal::Journal::default_path() : a.journal_path);
+  } catch (const journal::JournalError& e) {
+    if (!a.journal_path.empty()) throw;
+    std::fprintf(stderr, "warning: %s; this job is not journaled and could not be resumed\n",
+                 e.what());
+  }
   nlohmann::json source = {{"command", "penscript write"},
                            {"text", input},
                            {"engine", engine->name()},
@@ -463,15 +470,22 @@ int run_write(const WriteArgs& a) {
                            {"of_pages", n}};
   std::vector<machine::Job> page_jobs;
   JournalRun jr;
-  jr.journal = &jn;
+  jr.journal = jn.get();
   for (const PageJob& pj : jobs) {
     source["pages"].push_back(pj.page + 1);
     jr.pages.push_back(page_jobs.size());
     page_jobs.push_back(pj.job);
   }
-  jr.id = jn.begin(source.dump(), machine::profile_to_json(profile), page_jobs);
-  std::fprintf(stderr, "journal: job %lld in %s\n", static_cast<long long>(jr.id),
-               jn.path().c_str());
+  if (jn) {
+    jn->settle_orphans();
+    if (const auto left = jn->last_resumable()) {
+      std::fprintf(stderr, "note: %s (`penscript write --resume %lld` continues it)\n",
+                   journal::describe(*left).c_str(), static_cast<long long>(left->id));
+    }
+    jr.id = jn->begin(source.dump(), machine::profile_to_json(profile), page_jobs);
+    std::fprintf(stderr, "journal: job %lld in %s\n", static_cast<long long>(jr.id),
+                 jn->path().c_str());
+  }
   return stream_journaled(a, profile, jobs, n, size.width_mm, size.height_mm, jr);
 }
 

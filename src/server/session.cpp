@@ -386,46 +386,47 @@ struct Session::Impl {
         so.move_time_s = machine::move_times_s(j, p);
         for (double& t : so.move_time_s) t /= speed;
         size_t page_done = page.first;  // moves of the page's original job completed
-        link::StreamResult r;
-        try {
-          r = streamer->run(
-              j,
-              [&](const link::Progress& pr) {
-                if (writer) {
-                  writer->sent(plan.original_done(pr.sent));
-                  writer->done(plan.original_done(pr.done));
-                }
-                page_done = plan.original_done(pr.done);
-                std::lock_guard<std::mutex> lock(mu);
-                job["moves_done"] = done_before + page_done - page.first;
-                if (pr.remaining_s >= 0) job["eta_s"] = pr.remaining_s;
-                if (!streamer->paused() || job["state"] != "paused") {
-                  job["state"] = streamer->paused() ? "paused" : "running";
-                }
-                publish_job();
-                if (pr.done > 0) {
-                  const machine::Move& m = j.moves[pr.done - 1];
-                  pos[0] = m.x;
-                  pos[1] = m.y;
-                  pos[2] = m.z;
-                  hub.publish("position", json{{"page", i},
-                                               {"x_mm", j.page_x_mm(m)},
-                                               {"y_mm", j.page_y_mm(m)},
-                                               {"down", m.kind == machine::MoveKind::kDraw}}
-                                              .dump());
-                }
-                const auto now = std::chrono::steady_clock::now();
-                if (record && now - last_store > std::chrono::seconds(1)) {
-                  last_store = now;
-                  store.update_job(record, job["state"], done_before + page_done - page.first);
-                }
-              },
-              &cancel);
-        } catch (const link::LinkError& e) {
-          // The port went away or the machine stopped answering: resumable from the journal.
-          r.outcome = link::StreamResult::Outcome::kAlarm;
-          r.message = std::string("the link to the machine was lost: ") + e.what();
-        }
+        so.on_move = [&](long move, link::MoveEvent event) {
+          if (!writer || move < 0) return;
+          const size_t n = plan.original_done(static_cast<size_t>(move) + 1);
+          if (event == link::MoveEvent::kSent) {
+            writer->sent(n);
+          } else if (event == link::MoveEvent::kAccepted) {
+            writer->accepted(n);
+          } else {
+            writer->done(n);
+          }
+        };
+        const link::StreamResult r = streamer->run(
+            j,
+            [&](const link::Progress& pr) {
+              page_done = plan.original_done(pr.done);
+              std::lock_guard<std::mutex> lock(mu);
+              job["moves_done"] = done_before + page_done - page.first;
+              if (pr.remaining_s >= 0) job["eta_s"] = pr.remaining_s;
+              if (!streamer->paused() || job["state"] != "paused") {
+                job["state"] = streamer->paused() ? "paused" : "running";
+              }
+              publish_job();
+              if (pr.done > 0) {
+                const machine::Move& m = j.moves[pr.done - 1];
+                pos[0] = m.x;
+                pos[1] = m.y;
+                pos[2] = m.z;
+                hub.publish("position", json{{"page", i},
+                                             {"x_mm", j.page_x_mm(m)},
+                                             {"y_mm", j.page_y_mm(m)},
+                                             {"down", m.kind == machine::MoveKind::kDraw}}
+                                            .dump());
+              }
+              const auto now = std::chrono::steady_clock::now();
+              if (record && now - last_store > std::chrono::seconds(1)) {
+                last_store = now;
+                store.update_job(record, job["state"], done_before + page_done - page.first);
+              }
+            },
+            &cancel);
+        so.on_move = nullptr;  // it refers to this page's plan and journal writer
         if (writer) writer->flush();
         done_before += page_done - page.first;
         if (r.outcome != link::StreamResult::Outcome::kDone) {

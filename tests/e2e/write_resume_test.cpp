@@ -58,6 +58,9 @@ class WriteResume : public ::testing::Test {
     const fs::path log = dir_ / log_name;
     const std::string cmd = std::string(PENSCRIPT_BIN) + " write" + common() + args + " > " +
                             log.string() + " 2>&1 < /dev/null";
+    return run(cmd, log);
+  }
+  static CommandRun run(const std::string& cmd, const fs::path& log) {
     const int rc = std::system(cmd.c_str());
     return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(log)};
   }
@@ -226,5 +229,68 @@ TEST_F(WriteResume, AProfileChangeSinceTheJobIsRefused) {
   journal::Journal j(journal_);
   EXPECT_EQ(j.job(1)->state, journal::kDiscarded);
 }
+
+// With the virtual machine's fault injection (docs/vm.md): the firmware resets, or the cable is
+// pulled, in the middle of the job. The write stops with a clear message and the job journaled as
+// interrupted; `--resume` homes and completes it; the two traces together are the fault-free
+// trace, stroke by stroke: every stroke once, in order, one of them in two pieces where it was
+// interrupted.
+class WriteResumeFault : public WriteResume, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(WriteResumeFault, StopsThenResumesToTheFaultFreeDrawing) {
+  const CommandRun help =
+      run(std::string(PENSCRIPT_BIN) + " write --help > " + (dir_ / "help.txt").string() + " 2>&1",
+          dir_ / "help.txt");
+  if (help.output.find("--vm-faults") == std::string::npos) {
+    GTEST_SKIP() << "this penscript write has no --vm-faults yet";
+  }
+  const std::string speed = " --vm-speed 1000 ";
+  const CommandRun clean =
+      write(speed + "--trace " + (dir_ / "clean.json").string() + page_args(), "clean.txt");
+  ASSERT_EQ(clean.rc, 0) << clean.output;
+  const ink::Ink reference = ink::load_json((dir_ / "clean.json").string());
+
+  // Times are simulated seconds from the VM's start: homing takes under a minute, the job about
+  // six and a half, so both faults come in the middle of the writing.
+  const CommandRun faulty = write(speed + "--vm-faults " + GetParam() + " --trace " +
+                                      (dir_ / "part1.json").string() + page_args(),
+                                  "faulty.txt");
+  EXPECT_EQ(faulty.rc, 3) << faulty.output;
+  EXPECT_NE(faulty.output.find("stopped after move"), std::string::npos) << faulty.output;
+  EXPECT_NE(faulty.output.find("penscript write --resume 2"), std::string::npos) << faulty.output;
+  {
+    journal::Journal j(journal_);
+    const auto e = j.job(2);
+    ASSERT_TRUE(e.has_value());
+    EXPECT_EQ(e->state, journal::kInterrupted) << e->message;
+    EXPECT_GT(e->moves_done(), 0u);
+    EXPECT_LT(e->moves_done(), e->moves_total());
+  }
+  const CommandRun resumed =
+      write(speed + "--resume --vm --trace " + (dir_ / "part2.json").string(), "resumed.txt");
+  ASSERT_EQ(resumed.rc, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("resuming job 2 (interrupted"), std::string::npos)
+      << resumed.output;
+  journal::Journal j(journal_);
+  EXPECT_EQ(j.job(2)->state, journal::kDone);
+
+  std::vector<ink::Stroke> pieces = ink::load_json((dir_ / "part1.json").string()).strokes;
+  const std::vector<ink::Stroke> rest = ink::load_json((dir_ / "part2.json").string()).strokes;
+  pieces.insert(pieces.end(), rest.begin(), rest.end());
+  const Comparison c = compare(reference, pieces, 0, /*partial=*/false);
+  EXPECT_EQ(c.lost, 0u) << c.detail;
+  EXPECT_EQ(c.doubled, 0u) << c.detail;
+  EXPECT_LE(c.split, 1u) << c.detail;
+  std::cout << GetParam() << ": " << reference.strokes.size() << " strokes fault-free; "
+            << pieces.size() << " pieces drawn over the two runs (" << c.split
+            << " stroke split where it stopped), lost " << c.lost << ", doubled " << c.doubled
+            << "\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Faults, WriteResumeFault,
+                         ::testing::Values("reset-at=120", "close-at=200"),
+                         [](const ::testing::TestParamInfo<const char*>& param) {
+                           return std::string(param.param).substr(0, 5);
+                         });
 
 }  // namespace
