@@ -238,20 +238,15 @@ TEST_F(WriteResume, AProfileChangeSinceTheJobIsRefused) {
 class WriteResumeFault : public WriteResume, public ::testing::WithParamInterface<const char*> {};
 
 TEST_P(WriteResumeFault, StopsThenResumesToTheFaultFreeDrawing) {
-  const CommandRun help =
-      run(std::string(PENSCRIPT_BIN) + " write --help > " + (dir_ / "help.txt").string() + " 2>&1",
-          dir_ / "help.txt");
-  if (help.output.find("--vm-faults") == std::string::npos) {
-    GTEST_SKIP() << "this penscript write has no --vm-faults yet";
-  }
   const std::string speed = " --vm-speed 1000 ";
   const CommandRun clean =
       write(speed + "--trace " + (dir_ / "clean.json").string() + page_args(), "clean.txt");
   ASSERT_EQ(clean.rc, 0) << clean.output;
   const ink::Ink reference = ink::load_json((dir_ / "clean.json").string());
 
-  // Times are simulated seconds from the VM's start: homing takes under a minute, the job about
-  // six and a half, so both faults come in the middle of the writing.
+  // Times are simulated seconds from the VM's start: homing and the link's resync take the first
+  // couple of minutes (a reset at 120 s came before the first move was done), the job about six
+  // and a half, so both faults come in the middle of the writing.
   const CommandRun faulty = write(speed + "--vm-faults " + GetParam() + " --trace " +
                                       (dir_ / "part1.json").string() + page_args(),
                                   "faulty.txt");
@@ -288,7 +283,7 @@ TEST_P(WriteResumeFault, StopsThenResumesToTheFaultFreeDrawing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Faults, WriteResumeFault,
-                         ::testing::Values("reset-at=120", "close-at=200"),
+                         ::testing::Values("reset-at=200", "close-at=260"),
                          [](const ::testing::TestParamInfo<const char*>& param) {
                            return std::string(param.param).substr(0, 5);
                          });
