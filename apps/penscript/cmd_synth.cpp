@@ -23,6 +23,7 @@ struct SynthArgs {
   std::string style;
   uint64_t seed = 1;
   double bias = 0.75;
+  double temperature = 1.0;
   double x_height = 2.5;
   double line_pitch = 0;  // mm between baselines; 0 -> 4 x-heights
   bool list_fonts = false;
@@ -66,6 +67,7 @@ int run_synth(const SynthArgs& a) {
   synth::Options opt;
   opt.seed = a.seed;
   opt.bias = a.bias;
+  opt.temperature = a.temperature;
   opt.style = a.style;
   opt.x_height_mm = a.x_height;
   std::vector<ink::Ink> lines = engine->write_lines(split_lines(a.text), opt);
@@ -96,6 +98,9 @@ app::CommandRegistration reg{
                       "font: a font name, writer=N, random, or FONT,writer=N; rnn: a style "
                       "(penscript adapt) or an ink JSON file to prime with");
        sub.add_option("--bias", a->bias, "neatness: 0 wild, higher neater (0.75)");
+       sub.add_option("--temperature", a->temperature,
+                      "rnn: sampling noise after the bias, 0 = the means (1.0)")
+           ->check(CLI::Range(0.0, 3.0));
        sub.add_option("--x-height", a->x_height, "x-height in mm (2.5)");
        sub.add_option("--line-pitch", a->line_pitch, "mm between lines (4 x-heights)");
        sub.add_option("-o,--output", a->out, "out.json or out.svg");

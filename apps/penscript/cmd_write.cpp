@@ -45,7 +45,7 @@ struct WriteArgs {
   std::string engine = synth::default_engine_name();
   std::string style;
   uint64_t seed = 1;
-  double bias = 0.75, size = 2.5;
+  double bias = 0.75, temperature = 1.0, size = 2.5;
   std::string page = "A5", align = "left";
   double margin = 12, line_spacing = 0;
   size_t chars_per_line = 0;
@@ -375,6 +375,7 @@ int run_write(const WriteArgs& a) {
   synth::Options so;
   so.x_height_mm = a.size;
   so.bias = a.bias;
+  so.temperature = a.temperature;
   so.seed = a.seed;
   so.style = a.style;
 
@@ -459,6 +460,7 @@ int run_write(const WriteArgs& a) {
                            {"style", a.style},
                            {"seed", a.seed},
                            {"bias", a.bias},
+                           {"temperature", a.temperature},
                            {"size_mm", a.size},
                            {"page", size.name},
                            {"page_mm", {size.width_mm, size.height_mm}},
@@ -601,6 +603,10 @@ const app::CommandRegistration kWrite{app::Command{
       sub.add_option("--style", a->style, "engine style (a font, writer=N, a style file)");
       sub.add_option("--seed", a->seed, "same seed, same handwriting")->capture_default_str();
       sub.add_option("--bias", a->bias, "neatness: 0 wild, larger neater")->capture_default_str();
+      sub.add_option("--temperature", a->temperature,
+                     "rnn: sampling noise after the bias, 0 = the means")
+          ->capture_default_str()
+          ->check(CLI::Range(0.0, 3.0));
       sub.add_option("--size", a->size, "x-height in mm")
           ->capture_default_str()
           ->check(CLI::Range(0.5, 50.0));

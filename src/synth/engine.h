@@ -1,6 +1,6 @@
-// A handwriting engine turns lines of text into ink. The layout (src/text) asks an engine for lines;
-// it never cares which engine it is: the stroke-font engine (synth/font), the network (synth/rnn) or
-// ink read from files.
+// A handwriting engine turns lines of text into ink. The layout (src/text) asks an engine for
+// lines; it never cares which engine it is: the stroke-font engine (synth/font), the network
+// (synth/rnn) or ink read from files.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -22,6 +22,7 @@ struct UnsupportedText : std::invalid_argument {
 struct Options {
   double x_height_mm = 2.5;  // height of a lowercase x; everything scales with it
   double bias = 0.75;        // neatness: 0 = wild, larger = neater (Graves' sampling bias)
+  double temperature = 1.0;  // rnn: scales the sampling noise after the bias (0 = the means)
   uint64_t seed = 1;         // same seed, same text, same options: same ink
   std::string style;         // engine-specific: a font or writer for `font`, a style file for `rnn`
 };
@@ -33,8 +34,8 @@ class Engine {
   // The characters of `text` this engine cannot write, each once, in order of appearance.
   virtual std::string unsupported(const std::string& text) const = 0;
   // Lines of one document, by one writer: the writer's style stays the same across the lines, while
-  // no two lines (or repeated letters) are identical. Each line: baseline at y = 0, starting at x = 0,
-  // millimetres, y down. Throws UnsupportedText before doing any work if a line has a character
+  // no two lines (or repeated letters) are identical. Each line: baseline at y = 0, starting at x =
+  // 0, millimetres, y down. Throws UnsupportedText before doing any work if a line has a character
   // the engine cannot write.
   virtual std::vector<ink::Ink> write_lines(const std::vector<std::string>& lines,
                                             const Options& options) = 0;

@@ -55,6 +55,7 @@ class RnnEngine : public Engine {
     const Priming* priming = style.line.offsets.empty() ? nullptr : &style;
     SampleOptions so;
     so.bias = options.bias;
+    so.temperature = options.temperature;
     so.seed = options.seed;
 
     so.threads = threads_;

@@ -43,6 +43,23 @@ TEST(RnnEngine, WritesLinesOnTheBaselineFromZero) {
   EXPECT_EQ(again[2].strokes[0][0].x, lines[2].strokes[0][0].x);
 }
 
+// --temperature reaches the sampler: the same seed with less noise writes other ink.
+TEST(RnnEngine, TemperatureChangesTheInkOfOneSeed) {
+  auto engine = make_rnn_engine(tiny_model_path(), 1);
+  Options o;
+  o.style = "none";
+  const auto xy = [](const ink::Ink& ink) {
+    std::vector<double> v;
+    for (const auto& s : ink.strokes)
+      for (const auto& p : s) v.insert(v.end(), {p.x, p.y});
+    return v;
+  };
+  const auto first = xy(engine->write_line("abcab", o));
+  EXPECT_EQ(xy(engine->write_line("abcab", o)), first);
+  o.temperature = 0.2;
+  EXPECT_NE(xy(engine->write_line("abcab", o)), first);
+}
+
 TEST(RnnEngine, RefusesUnknownCharactersListingThem) {
   auto engine = make_rnn_engine(tiny_model_path(), 1);
   EXPECT_EQ(engine->unsupported("abxcyx"), "xy");
