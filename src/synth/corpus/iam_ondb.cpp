@@ -71,6 +71,8 @@ bool tag_is(const std::string& text, size_t pos, const std::string& name) {
           text[after] == '/');
 }
 
+constexpr double kCoreSpreadInXHeights = 0.95;
+
 double percentile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   size_t i = static_cast<size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1));
@@ -140,11 +142,14 @@ void normalize_line(ink::Ink& ink, double x_height_mm) {
   }
   if (ys.size() < 2) return;
   // Most ink lies in the core band between baseline and x-height; ascenders and descenders are
-  // the few points outside it. The percentiles and the 1.15 are a first estimate, not yet fitted
-  // to real lines: check them on IAM-OnDB before relying on absolute sizes.
+  // the few points outside it. The spread between the 20th and 85th percentiles of y is 0.95
+  // x-heights on the training corpus (median over 2000 held-out lines of `penscript corpus
+  // --lines 40000 --seed 1`, deciles 0.75-1.27; the 85th percentile lies 0.03 x-heights from the
+  // baseline), so a line scaled by it is the size the network was trained on. (It was 1.15, a
+  // guess, which made primed and adapted lines 1.2x too large; docs/training.md.)
   double base = percentile(ys, 0.85);
   double top = percentile(ys, 0.20);
-  double core = (base - top) / 1.15;
+  double core = (base - top) / kCoreSpreadInXHeights;
   double k = core > 1e-9 ? x_height_mm / core : 1.0;
   for (auto& s : ink.strokes) {
     for (auto& p : s) {

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -230,6 +231,33 @@ TEST(CorpusGenerator, HoldoutFontOnlyInValidation) {
   EXPECT_EQ(m.fonts.size(), 2u);
   o.holdout_font = "NoSuchFont";
   EXPECT_THROW(generate_corpus(o), std::invalid_argument);
+}
+
+// normalize_line brings a line of unknown size to the corpus's scale: corpus lines blown up to
+// tablet units and moved come back at about their own size.
+TEST(NormalizeLine, CorpusLinesOfUnknownSizeComeBackAtTheirSize) {
+  CorpusOptions o = small_corpus("normalize");
+  o.lines = 60;
+  o.writers = 12;
+  o.min_chars = 14;
+  o.max_chars = 30;
+  generate_corpus(o);
+  std::vector<double> ratios;
+  for (const auto& r : read_corpus(o.out_dir + "/train.jsonl")) {
+    const ink::Ink original = ink_from_record(r);
+    ink::Ink tablet = original;
+    for (auto& s : tablet.strokes)
+      for (auto& p : s) p = {p.x * 40 + 100, p.y * 40 + 300, p.t};
+    normalize_line(tablet, o.x_height_mm);
+    const double h = ink::bounds(original).height();
+    ASSERT_GT(h, 0);
+    ratios.push_back(ink::bounds(tablet).height() / h);
+  }
+  ASSERT_GT(ratios.size(), 20u);
+  std::sort(ratios.begin(), ratios.end());
+  const double median = ratios[ratios.size() / 2];
+  EXPECT_GT(median, 0.87);
+  EXPECT_LT(median, 1.13);
 }
 
 TEST(CorpusMeta, BrokenMetaThrows) {
