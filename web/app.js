@@ -4,9 +4,9 @@
 const $ = (sel) => document.querySelector(sel);
 const $$ = (sel) => Array.from(document.querySelectorAll(sel));
 
-async function api(path, body) {
-  const opts = body === undefined ? {} : {
-    method: 'POST', headers: {'Content-Type': 'application/json'}, body: JSON.stringify(body)};
+async function api(path, body, method) {
+  const opts = body === undefined ? {method: method || 'GET'} : {
+    method: method || 'POST', headers: {'Content-Type': 'application/json'}, body: JSON.stringify(body)};
   const res = await fetch('/api/' + path, opts);
   let data = {};
   try { data = await res.json(); } catch (e) { /* empty body */ }
@@ -45,6 +45,7 @@ function writeRequest() {
     margin: parseFloat($('#margin').value),
     line_spacing: parseFloat($('#spacing').value),
     seed: parseInt($('#seed').value, 10) || 0,
+    drawings: Drawings.placements(),  // web/drawings.js
   };
 }
 
@@ -63,14 +64,17 @@ async function preview() {
       holder.innerHTML = p.svg;
       box.appendChild(holder);
     });
+    Drawings.onPreview(r);
     const mins = Math.round(r.estimate_s / 60);
-    $('#preview-info').textContent = `${r.pages.length} page(s), ${r.lines} line(s), ` +
+    const drawn = r.drawings.length ? `${r.drawings.length} drawing(s), ` : '';
+    $('#preview-info').textContent = `${r.pages.length} page(s), ${r.lines} line(s), ${drawn}` +
         `${r.moves} moves, ${r.pen_down_mm.toFixed(0)} mm of ink, about ${mins} min to write` +
         (r.warnings && r.warnings.length ? ' — ' + r.warnings.join('; ') : '');
     message('');
     return true;
   } catch (e) {
     message(e.message, true);
+    Drawings.onPreviewError(e.message);
     return false;
   }
 }
@@ -257,6 +261,7 @@ async function refreshStyles() {
 
 // ---- start-up
 async function init() {
+  Drawings.init({api, preview, schedulePreview});
   try {
     const r = await api('engines');
     const sel = $('#engine');
