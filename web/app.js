@@ -50,10 +50,13 @@ function writeRequest() {
 }
 
 let previewPages = [];
+let previewSeq = 0;  // answers can arrive out of order; only the newest request's is shown
 async function preview() {
   message('Generating the preview…');
+  const seq = ++previewSeq;
   try {
     const r = await api('preview', writeRequest());
+    if (seq !== previewSeq) return true;
     previewPages = r.pages;
     const box = $('#preview');
     box.innerHTML = '';

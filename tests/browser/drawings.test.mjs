@@ -65,9 +65,9 @@ test('place a signature under a letter and write both', { timeout: 280000 }, asy
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
     await page.goto(url);
-    await page.fill('#text', 'Dear Ada,\nthank you for the drawings.\nYours,');
+    await page.fill('#text', 'Thank you,\nAda');
     await page.click('#btn-preview');
-    await page.waitForFunction(() => /3 line\(s\)/.test(document.querySelector('#preview-info').textContent),
+    await page.waitForFunction(() => /2 line\(s\)/.test(document.querySelector('#preview-info').textContent),
                                null, { timeout: 60000 });
 
     // Upload: it is read, listed, placed under the text at the left margin, and previewed.
@@ -92,22 +92,20 @@ test('place a signature under a letter and write both', { timeout: 280000 }, asy
               `the handle is where the drawing is (${JSON.stringify(first)} vs ${x0}, ${y0})`);
 
     // Typed: the preview follows.
-    await page.fill('#placed-drawings .x input', '70');
-    await waitForHandleAt(page, 70, y0);
+    await page.fill('#placed-drawings .x input', '40');
+    await waitForHandleAt(page, 40, y0);
 
     // Dragged: 100 px right and 40 px down on the screen is that many mm at the preview's scale.
     const rect = page.locator('.drawing-handle rect');
     const box = await rect.boundingBox();
-    const mmPerPx = await page.evaluate(() => {
-      const svg = document.querySelector('.page-svg svg');
-      return svg.viewBox.baseVal.width / svg.getBoundingClientRect().width;
-    });
+    // The SVG's own scale (it may be letterboxed in its box, so not width over viewBox width).
+    const mmPerPx = await page.evaluate(() => 1 / document.querySelector('.page-svg svg').getScreenCTM().a);
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
     await page.mouse.down();
     await page.mouse.move(box.x + box.width / 2 + 50, box.y + box.height / 2 + 20, { steps: 5 });
     await page.mouse.move(box.x + box.width / 2 + 100, box.y + box.height / 2 + 40, { steps: 5 });
     await page.mouse.up();
-    const x1 = 70 + 100 * mmPerPx, y1 = y0 + 40 * mmPerPx;
+    const x1 = 40 + 100 * mmPerPx, y1 = y0 + 40 * mmPerPx;
     await page.waitForFunction(([x, y]) => {
       const xs = parseFloat(document.querySelector('#placed-drawings .x input').value);
       const ys = parseFloat(document.querySelector('#placed-drawings .y input').value);
@@ -130,8 +128,14 @@ test('place a signature under a letter and write both', { timeout: 280000 }, asy
 
     // Write (it homes first): the letter and the signature in one job, to 100 %.
     await page.click('#btn-write');
-    await page.waitForFunction(() => /done/.test(document.querySelector('#progress-text').textContent),
-                               null, { timeout: 200000 });
+    await page.waitForFunction(() => /done|failed/.test(document.querySelector('#progress-text').textContent) ||
+                                     document.querySelector('#write-msg').classList.contains('error'),
+                               null, { timeout: 60000 }).catch(async (e) => {
+      console.log('WRITE', await page.textContent('#progress-text'), '|', await page.textContent('#write-msg'), '|',
+                  await page.textContent('#conn'), '|', JSON.stringify(errors), await page.evaluate(() => document.activeElement.outerHTML.slice(0, 200)));
+      throw e;
+    });
+    assert.equal(await page.textContent('#write-msg.error').catch(() => ''), '', 'Write was accepted');
     assert.match(await page.textContent('#progress-text'), /done — 100 %/);
     assert.equal(await page.locator('#pen').count(), 1, 'the pen is drawn over the preview');
     const shot = path.join(dir, 'web-ui-drawing.png');
