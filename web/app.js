@@ -97,6 +97,13 @@ async function home() {
 }
 $('#btn-home').addEventListener('click', home);
 $('#btn-home2').addEventListener('click', home);
+// A field the browser finds invalid blocks the submit; say which one next to Write (a headless or
+// embedded browser shows no bubble, and the bubble is gone once the pointer moves).
+$('#write-form').addEventListener('invalid', (ev) => {
+  const label = ev.target.closest('label');
+  const name = label ? label.firstChild.textContent.trim() : ev.target.id;
+  message(`${name}: ${ev.target.validationMessage}`, true);
+}, true);
 $('#write-form').addEventListener('submit', async (ev) => {
   ev.preventDefault();
   if (!(await preview())) return;

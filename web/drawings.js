@@ -109,13 +109,17 @@ window.Drawings = (() => {
 
   const round = (v) => Math.round(v * 10) / 10;
 
-  function field(label, value, step, onChange, cls) {
+  // These inputs sit in the Write form, so the browser validates them before it submits: a step
+  // (e.g. 0.5) would make a dragged 57.3 mm or a fitted scale of 0.93 invalid and silently block
+  // Write. Any value is allowed ("any"); only the bounds that matter are set (min).
+  function field(label, value, min, onChange, cls) {
     const l = document.createElement('label');
     l.className = cls || '';
     l.textContent = label + ' ';
     const i = document.createElement('input');
     i.type = 'number';
-    i.step = step;
+    i.step = 'any';
+    if (min !== null) i.min = min;
     i.value = value;
     i.addEventListener('input', () => {
       const v = parseFloat(i.value);
@@ -145,10 +149,10 @@ window.Drawings = (() => {
       const grid = document.createElement('div');
       grid.className = 'grid5';
       grid.append(
-          field('X mm', p.at[0], 0.5, (v) => { p.at[0] = v; }, 'x'),
-          field('Y mm', p.at[1], 0.5, (v) => { p.at[1] = v; }, 'y'),
-          field('Scale', p.scale, 0.05, (v) => { if (v > 0) p.scale = v; }, 'scale'),
-          field('Turn °', p.rotate, 5, (v) => { p.rotate = v; }, 'rotate'),
+          field('X mm', p.at[0], null, (v) => { p.at[0] = v; }, 'x'),
+          field('Y mm', p.at[1], null, (v) => { p.at[1] = v; }, 'y'),
+          field('Scale', p.scale, 0.01, (v) => { if (v > 0) p.scale = v; }, 'scale'),
+          field('Turn °', p.rotate, null, (v) => { p.rotate = v; }, 'rotate'),
           field('Page', p.page, 1, (v) => { if (v >= 1) p.page = Math.round(v); }, 'pageno'));
       const err = document.createElement('p');
       err.className = 'msg error placed-error';
