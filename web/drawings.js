@@ -56,6 +56,7 @@ window.Drawings = (() => {
       sel.appendChild(o);
     });
     el('btn-drawing-place').disabled = el('btn-drawing-delete').disabled = !library.length;
+    sel.parentElement.hidden = !library.length;  // nothing stored yet: no empty menu
   }
 
   async function upload(input) {
