@@ -23,8 +23,8 @@ function startServer() {
   child.stderr.on('data', (d) => { stderr += d; });
   return new Promise((resolve, reject) => {
     let out = '';
-    // A loaded machine (the sanitizer build, other builds at once) can take a minute to start it;
-    // on giving up, end the server too, or node waits for it until ctest's timeout.
+    // Under `nice -n 15` on a loaded machine the sanitizer build can take a minute to start; on
+    // giving up, end the server too, or node waits for it until ctest's timeout.
     const timer = setTimeout(() => {
       child.kill('SIGTERM');
       reject(new Error('serve did not start in 150 s: ' + stderr));

@@ -21,7 +21,12 @@ function startServer() {
   child.stderr.on('data', (d) => { stderr += d; });
   return new Promise((resolve, reject) => {
     let out = '';
-    const timer = setTimeout(() => reject(new Error('serve did not start: ' + stderr)), 30000);
+    // Under `nice -n 15` on a loaded machine the sanitizer build can take a minute to start; on
+    // giving up, end the server too, or node waits for it until ctest's timeout.
+    const timer = setTimeout(() => {
+      child.kill('SIGTERM');
+      reject(new Error('serve did not start in 150 s: ' + stderr));
+    }, 150000);
     child.stdout.on('data', (d) => {
       out += d;
       const m = out.match(/http:\/\/[^\s]+:(\d+)\//);
