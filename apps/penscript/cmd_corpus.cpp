@@ -1,22 +1,12 @@
 // penscript corpus -o DIR --lines N --seed S [--writers W] [--holdout-font NAME]
 // Generates the synthetic training corpus (docs/corpus.md) and reports its speed.
 #include <iostream>
-#include <sstream>
 
 #include "command.h"
 #include "synth/corpus/generate.h"
+#include "synth/font/font_library.h"
 
 namespace {
-
-std::vector<std::string> split_commas(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
 
 app::CommandRegistration reg{
     {"corpus", "generate the synthetic handwriting training corpus (JSON Lines)",
@@ -40,7 +30,7 @@ app::CommandRegistration reg{
        sub.add_option("--words", o->words_path, "word list (/usr/share/dict/american-english)");
        sub.add_flag("-q,--quiet", *quiet, "no progress");
        return [o, fonts, quiet] {
-         o->fonts = split_commas(*fonts);
+         o->fonts = synth::font::split_font_list(*fonts);
          auto stats = synth::corpus::generate_corpus(*o, [&](size_t done) {
            if (!*quiet) std::cerr << "\r" << done << " lines" << std::flush;
          });

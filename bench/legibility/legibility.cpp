@@ -73,16 +73,6 @@ std::string ocr(const std::string& svg, const std::string& dir, const std::strin
   return run("tesseract '" + png_path + "' stdout --psm 13 2>/dev/null");
 }
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
-
 // A few lines from several writers, for the README.
 void write_figure(const std::string& path) {
   synth::font::FontEngine engine;
@@ -129,7 +119,7 @@ int main(int argc, char** argv) {
     if (a == "--out")
       out = next();
     else if (a == "--fonts")
-      fonts = split(next());
+      fonts = synth::font::split_font_list(next());
     else if (a == "--sentences")
       sentences = std::stoul(next());
     else if (a == "--corpus-lines")

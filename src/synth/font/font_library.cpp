@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <mutex>
+#include <sstream>
 #include <stdexcept>
 
 #include "jhf_font.h"
@@ -74,6 +75,16 @@ std::shared_ptr<const Font> find_font(const std::string& name) {
   std::string msg = "unknown font '" + name + "'; the shipped fonts are:";
   for (auto& f : shipped_fonts()) msg += " " + f->name;
   throw std::invalid_argument(msg);
+}
+
+std::vector<std::string> split_font_list(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
 }
 
 const Glyph* fallback_glyph(char32_t c) {

@@ -20,6 +20,10 @@ std::vector<std::string> shipped_font_names();
 // std::invalid_argument listing the names.
 std::shared_ptr<const Font> find_font(const std::string& name);
 
+// "EMSAllure,HersheyScripts" -> the names, as the command line and the benchmarks take a list of
+// fonts; empty items ("a,,b", a trailing comma) are dropped, and the names are not checked here.
+std::vector<std::string> split_font_list(const std::string& list);
+
 // The font that draws a printable ASCII character a font lacks (HersheyFutural, then any shipped
 // font that has it); nullptr if none does.
 const Glyph* fallback_glyph(char32_t c);

@@ -145,4 +145,11 @@ TEST(ShippedFonts, FindByNameIgnoresCaseAndListsNamesOnError) {
   EXPECT_FALSE(find_font("HersheyFutural")->script);  // a print hand does not
 }
 
+TEST(ShippedFonts, AListOfFontsIsSplitAtCommasDroppingEmptyItems) {
+  EXPECT_EQ(split_font_list("EMSAllure,HersheyScripts"),
+            (std::vector<std::string>{"EMSAllure", "HersheyScripts"}));
+  EXPECT_EQ(split_font_list(",a,,b,"), (std::vector<std::string>{"a", "b"}));
+  EXPECT_TRUE(split_font_list("").empty());
+}
+
 }  // namespace
