@@ -6,19 +6,16 @@
 //   legibility_bench [--out DIR] [--fonts A,B] [--sentences N] [--corpus-lines N] [--figure SVG]
 #include <sys/stat.h>
 
-#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include "cer.h"
 #include "ink/ink_svg.h"
+#include "ocr.h"
 #include "sentences.h"
 #include "synth/corpus/generate.h"
 #include "synth/font/font_engine.h"
@@ -26,52 +23,7 @@
 
 namespace {
 
-using legibility::kLineInXh;
-using legibility::kLinePx;
 using legibility::kSentences;
-using legibility::kStrokePx;
-
-std::string run(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return out;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  pclose(p);
-  return out;
-}
-
-// The ink as a black-on-white SVG in pixels at the fixed scale.
-std::string render_svg(const ink::Ink& ink, double x_height_mm) {
-  const double s = kLinePx / (kLineInXh * x_height_mm);
-  ink::Box b = ink::bounds(ink);
-  const double margin = 20;
-  double w = b.width() * s + 2 * margin, h = b.height() * s + 2 * margin;
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(2);
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h << "\">"
-    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>"
-    << "<g fill=\"none\" stroke=\"black\" stroke-width=\"" << kStrokePx
-    << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">";
-  for (const auto& st : ink.strokes) {
-    o << "<polyline points=\"";
-    for (const auto& p : st)
-      o << (p.x - b.min_x) * s + margin << "," << (p.y - b.min_y) * s + margin << " ";
-    if (st.size() == 1)
-      o << (st[0].x - b.min_x) * s + margin + 0.5 << "," << (st[0].y - b.min_y) * s + margin;
-    o << "\"/>";
-  }
-  o << "</g></svg>";
-  return o.str();
-}
-
-std::string ocr(const std::string& svg, const std::string& dir, const std::string& name) {
-  const std::string svg_path = dir + "/" + name + ".svg", png_path = dir + "/" + name + ".png";
-  std::ofstream(svg_path) << svg;
-  run("rsvg-convert -b white -o '" + png_path + "' '" + svg_path + "' 2>/dev/null");
-  return run("tesseract '" + png_path + "' stdout --psm 13 2>/dev/null");
-}
 
 // A few lines from several writers, for the README.
 void write_figure(const std::string& path) {
@@ -149,20 +101,18 @@ int main(int argc, char** argv) {
     for (const std::string& font : fonts) {
       double rate[2];
       for (int on = 0; on < 2; ++on) {
-        size_t edits = 0, chars = 0;
+        legibility::CerTally tally;
         for (size_t i = 0; i < sentences; ++i) {
           synth::Options o;
           o.seed = 100 + i;
           o.style = on ? font + ",writer=" + std::to_string(i) : font + ",plain";
           o.bias = on ? 0.75 : 100;
           ink::Ink ink = engine.write_line(kSentences[i], o);
-          std::string read = ocr(render_svg(ink, o.x_height_mm), out,
-                                 font + (on ? "-on-" : "-off-") + std::to_string(i));
-          std::string ref = cer::normalize_whitespace(kSentences[i]);
-          edits += cer::levenshtein(ref, cer::normalize_whitespace(read));
-          chars += ref.size();
+          tally.add(kSentences[i],
+                    legibility::ocr(ink, o.x_height_mm, out,
+                                    font + (on ? "-on-" : "-off-") + std::to_string(i)));
         }
-        rate[on] = 100.0 * static_cast<double>(edits) / static_cast<double>(chars);
+        rate[on] = tally.percent();
         total[on] += rate[on];
       }
       std::cout << "| " << font << " | " << std::fixed << std::setprecision(1) << rate[0] << " % | "

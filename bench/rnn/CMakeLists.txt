@@ -3,8 +3,8 @@
 if(TARGET penscript_rnn)
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
   add_executable(rnn_bench rnn_bench.cpp rnn_speed.cpp baseline_sampler.cpp)
-  target_include_directories(rnn_bench PRIVATE ${PROJECT_SOURCE_DIR}/bench/legibility)
-  target_link_libraries(rnn_bench PRIVATE penscript_rnn Eigen3::Eigen penscript_warnings)
+  target_link_libraries(rnn_bench PRIVATE penscript_rnn penscript_legibility Eigen3::Eigen
+                                          penscript_warnings)
   if(TARGET penscript_font)
     target_link_libraries(rnn_bench PRIVATE penscript_font)
     target_compile_definitions(rnn_bench PRIVATE RNN_BENCH_HAVE_FONT)

@@ -7,15 +7,12 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <array>
-#include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
-#include "cer.h"
 #include "ink/ink_svg.h"
+#include "ocr.h"
 #include "rnn_speed.h"
 #include "sentences.h"
 #include "synth/rnn/model_file.h"
@@ -28,66 +25,19 @@
 
 namespace {
 
-using legibility::kLineInXh;
-using legibility::kLinePx;
 using legibility::kSentences;
-using legibility::kStrokePx;
 const std::string kLine75 =
     "The quick brown fox jumps over the lazy dog while five boxing wizards jump.";
 
-std::string run(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return out;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  pclose(p);
-  return out;
-}
-
-std::string render_svg(const ink::Ink& ink, double x_height_mm) {
-  const double s = kLinePx / (kLineInXh * x_height_mm);
-  const ink::Box b = ink::bounds(ink);
-  const double margin = 20;
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(2);
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << b.width() * s + 2 * margin
-    << "\" height=\"" << b.height() * s + 2 * margin << "\">"
-    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>"
-    << "<g fill=\"none\" stroke=\"black\" stroke-width=\"" << kStrokePx
-    << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">";
-  for (const auto& st : ink.strokes) {
-    o << "<polyline points=\"";
-    for (const auto& p : st)
-      o << (p.x - b.min_x) * s + margin << "," << (p.y - b.min_y) * s + margin << " ";
-    if (st.size() == 1)
-      o << (st[0].x - b.min_x) * s + margin + 0.5 << "," << (st[0].y - b.min_y) * s + margin;
-    o << "\"/>";
-  }
-  o << "</g></svg>";
-  return o.str();
-}
-
-std::string ocr(const ink::Ink& ink, double x_height_mm, const std::string& dir,
-                const std::string& name) {
-  const std::string svg = dir + "/" + name + ".svg", png = dir + "/" + name + ".png";
-  std::ofstream(svg) << render_svg(ink, x_height_mm);
-  run("rsvg-convert -b white -o '" + png + "' '" + svg + "' 2>/dev/null");
-  return run("tesseract '" + png + "' stdout --psm 13 2>/dev/null");
-}
-
 double cer_percent(synth::Engine& engine, const std::vector<std::string>& sentences,
                    synth::Options o, const std::string& dir, const std::string& tag) {
-  size_t edits = 0, chars = 0;
+  legibility::CerTally tally;
   const auto lines = engine.write_lines(sentences, o);
   for (size_t i = 0; i < sentences.size(); ++i) {
-    const std::string read = ocr(lines[i], o.x_height_mm, dir, tag + "-" + std::to_string(i));
-    const std::string ref = cer::normalize_whitespace(sentences[i]);
-    edits += cer::levenshtein(ref, cer::normalize_whitespace(read));
-    chars += ref.size();
+    tally.add(sentences[i],
+              legibility::ocr(lines[i], o.x_height_mm, dir, tag + "-" + std::to_string(i)));
   }
-  return 100.0 * double(edits) / double(chars);
+  return tally.percent();
 }
 
 std::vector<double> parse_list(const std::string& s) {
@@ -110,8 +60,8 @@ void save_figure(const std::vector<ink::Ink>& lines, const std::vector<std::stri
   for (const ink::Ink& l : placed) layers.push_back({&l, "#1a1a6e", 0.35, 1.0});
   (void)labels;
   ink::save_svg(ink::to_svg(layers), path);
-  run("rsvg-convert -b white -z 4 -o '" + path.substr(0, path.size() - 4) + ".png' '" + path +
-      "' 2>/dev/null");
+  legibility::run("rsvg-convert -b white -z 4 -o '" + path.substr(0, path.size() - 4) + ".png' '" +
+                  path + "' 2>/dev/null");
 }
 
 }  // namespace
