@@ -7,11 +7,20 @@ target_include_directories(penscript_firmware_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(penscript_firmware_core PRIVATE penscript_warnings)
 
 if(BUILD_TESTING)
+  # The shared protocol cases' step interpreter (tests/protocol), for every C++ machine under test:
+  # this core on its fake HAL here, the virtual machine in src/vm.
+  add_library(penscript_protocol_cases STATIC ${PROJECT_SOURCE_DIR}/tests/protocol/case_runner.cpp)
+  target_include_directories(penscript_protocol_cases PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(penscript_protocol_cases PUBLIC nlohmann_json::nlohmann_json
+                        PRIVATE penscript_warnings)
+  penscript_test(protocol_case_runner_tests
+    SOURCES ${PROJECT_SOURCE_DIR}/tests/protocol/case_runner_test.cpp LIBS penscript_protocol_cases)
+
   penscript_test(firmware_core_tests
     SOURCES tests/fake_hal.cpp tests/parser_test.cpp tests/commands_test.cpp tests/homing_test.cpp
             tests/motion_test.cpp tests/safety_test.cpp tests/integrity_test.cpp
             tests/protocol_cases_test.cpp
-    LIBS penscript_firmware_core nlohmann_json::nlohmann_json)
+    LIBS penscript_firmware_core penscript_protocol_cases)
   target_compile_definitions(firmware_core_tests PRIVATE
     PENSCRIPT_PROTOCOL_CASES="${PROJECT_SOURCE_DIR}/tests/protocol/cases.json")
 

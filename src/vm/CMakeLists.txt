@@ -25,7 +25,7 @@ if(BUILD_TESTING)
       LIBS penscript_vm nlohmann_json::nlohmann_json)
     # The shared protocol cases (tests/protocol/cases.json) against the virtual machine.
     penscript_test(vm_protocol_cases_tests SOURCES tests/protocol_cases_test.cpp
-      LIBS penscript_vm nlohmann_json::nlohmann_json)
+      LIBS penscript_vm penscript_protocol_cases)
     if(TARGET vm_protocol_cases_tests)
       target_compile_definitions(vm_protocol_cases_tests PRIVATE
         PENSCRIPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

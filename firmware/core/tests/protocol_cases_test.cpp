@@ -3,12 +3,11 @@
 // run, so all three speak one protocol.
 #include <gtest/gtest.h>
 
-#include <fstream>
+#include <array>
 #include <nlohmann/json.hpp>
-#include <regex>
-#include <sstream>
 
 #include "fake_hal.h"
+#include "tests/protocol/case_runner.h"
 
 namespace fwtest {
 namespace {
@@ -16,101 +15,37 @@ namespace {
 using nlohmann::json;
 
 json load_cases() {
-  std::ifstream in(PENSCRIPT_PROTOCOL_CASES);
-  if (!in) throw std::runtime_error("cannot open " PENSCRIPT_PROTOCOL_CASES);
-  return json::parse(in);
+  return protocol_cases::load_cases(PENSCRIPT_PROTOCOL_CASES);
 }
 
-int axis_index(const std::string& name) {
-  if (name == "x") return fw::kX;
-  if (name == "y") return fw::kY;
-  if (name == "z") return fw::kZ;
-  throw std::runtime_error("unknown axis " + name);
-}
-
-// A JSON string whose code points are 0..255, one byte each (so "\u00ff" is the byte 0xFF).
-std::string bytes_of(const std::string& utf8) {
-  std::string out;
-  for (size_t i = 0; i < utf8.size(); ++i) {
-    const auto c = static_cast<unsigned char>(utf8[i]);
-    if (c < 0x80) {
-      out.push_back(static_cast<char>(c));
-    } else if ((c & 0xE0) == 0xC0 && i + 1 < utf8.size()) {
-      out.push_back(static_cast<char>(((c & 0x1F) << 6) | (utf8[++i] & 0x3F)));
-    } else {
-      throw std::runtime_error("send_raw holds a character above U+00FF");
-    }
+// The core on the fake machine, as the case runner sees it.
+class FakeUnderTest : public protocol_cases::MachineUnderTest {
+ public:
+  explicit FakeUnderTest(FakeMachine& m) : m_(m) {}
+  void send_raw(const std::string& bytes) override { m_.send_raw(bytes); }
+  std::string next_line(uint64_t timeout_ms) override { return m_.next_line(timeout_ms * 1000); }
+  void run_for_ms(uint64_t ms) override { m_.run_for(ms * 1000); }
+  std::string unread() override { return m_.pending_lines() > 0 ? m_.next_line() : ""; }
+  void force_switch(int axis, int state) override { m_.force_switch(axis, state); }
+  bool coils_on(int axis) override { return m_.coils(axis) != 0; }
+  void place(int axis, int64_t physical) override { m_.set_physical(axis, physical); }
+  int64_t physical(int axis) override { return m_.physical(axis); }
+  std::string fault() override {
+    return m_.faults().empty() ? "" : "coil fault: " + m_.faults().front();
   }
-  return out;
-}
+
+ private:
+  FakeMachine& m_;
+};
 
 // Runs one case; returns "" on success or what went wrong.
 std::string run_case(const json& c, const json& defaults) {
   FakeMachine m;
-  json start = defaults.value("start", json::object());
-  if (c.contains("start")) start.update(c["start"]);
-  for (auto it = start.begin(); it != start.end(); ++it) {
-    m.set_physical(axis_index(it.key()), it.value().get<int64_t>());
-  }
+  const std::array<int64_t, 3> start = protocol_cases::start_of(c, defaults);
+  for (int a = 0; a < 3; ++a) m.set_physical(a, start[a]);
   m.boot();
-  int dones_pending = 0;  // DONE lines seen (by expect) since the last wait_done
-  int index = 0;
-  for (const json& step : c.at("steps")) {
-    const std::string where = "step " + std::to_string(index++) + " " + step.dump() + ": ";
-    const uint64_t timeout = step.value("timeout_ms", 2000) * 1000ull;
-    if (step.contains("send")) {
-      m.send(step["send"].get<std::string>());
-    } else if (step.contains("send_raw")) {
-      m.send_raw(bytes_of(step["send_raw"].get<std::string>()));
-    } else if (step.contains("expect")) {
-      const std::regex re(step["expect"].get<std::string>());
-      for (;;) {
-        const std::string line = m.next_line(timeout);
-        if (line.empty()) return where + "no line came";
-        if (std::regex_search(line, re)) break;
-        if (line.rfind("DONE ", 0) == 0) {
-          ++dones_pending;
-          continue;
-        }
-        return where + "got \"" + line + "\"";
-      }
-    } else if (step.contains("wait_done")) {
-      const int want = step["wait_done"].get<int>();
-      while (dones_pending < want) {
-        const std::string line = m.next_line(step.value("timeout_ms", 10000) * 1000ull);
-        if (line.empty()) return where + "only " + std::to_string(dones_pending) + " DONE lines";
-        if (line.rfind("DONE ", 0) != 0) return where + "got \"" + line + "\" before the DONEs";
-        ++dones_pending;
-      }
-      dones_pending -= want;
-    } else if (step.contains("wait_ms")) {
-      m.run_for(step["wait_ms"].get<uint64_t>() * 1000);
-    } else if (step.contains("quiet_ms")) {
-      m.run_for(step["quiet_ms"].get<uint64_t>() * 1000);
-      if (m.pending_lines() > 0) return where + "got \"" + m.next_line() + "\"";
-    } else if (step.contains("switch")) {
-      const json& s = step["switch"];
-      const int a = axis_index(s.at("axis").get<std::string>());
-      m.force_switch(a, s.at("closed").is_null() ? -1 : s.at("closed").get<bool>() ? 1 : 0);
-    } else if (step.contains("coils")) {
-      const json& s = step["coils"];
-      const bool on = m.coils(axis_index(s.at("axis").get<std::string>())) != 0;
-      if (on != s.at("on").get<bool>()) return where + "coils are " + (on ? "on" : "off");
-    } else if (step.contains("place")) {
-      for (auto it = step["place"].begin(); it != step["place"].end(); ++it) {
-        m.set_physical(axis_index(it.key()), it.value().get<int64_t>());
-      }
-    } else if (step.contains("physical")) {
-      for (auto it = step["physical"].begin(); it != step["physical"].end(); ++it) {
-        const int64_t p = m.physical(axis_index(it.key()));
-        if (p != it.value().get<int64_t>()) return where + it.key() + " is at " + std::to_string(p);
-      }
-    } else {
-      return where + "unknown step";
-    }
-  }
-  if (!m.faults().empty()) return "coil fault: " + m.faults().front();
-  return "";
+  FakeUnderTest under_test(m);
+  return protocol_cases::run_steps(c, under_test);
 }
 
 TEST(ProtocolCases, TheConfigInTheFileIsTheCoresTestConfig) {

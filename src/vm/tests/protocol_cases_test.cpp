@@ -3,12 +3,12 @@
 // RP2040 emulator pass, here through the VM's own mechanism simulation.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "firmware/core/firmware.h"
+#include "tests/protocol/case_runner.h"
 #include "vm/virtual_machine.h"
 #include "vm_driver.h"
 
@@ -19,16 +19,7 @@ using nlohmann::json;
 const char kCases[] = PENSCRIPT_SOURCE_DIR "/tests/protocol/cases.json";
 
 json load_cases() {
-  std::ifstream in(kCases);
-  if (!in) throw std::runtime_error(std::string("cannot open ") + kCases);
-  return json::parse(in);
-}
-
-int axis_index(const std::string& name) {
-  if (name == "x") return 0;
-  if (name == "y") return 1;
-  if (name == "z") return 2;
-  throw std::runtime_error("unknown axis " + name);
+  return protocol_cases::load_cases(kCases);
 }
 
 // The cases' machine as a profile: 100 steps/mm, so that the firmware config it gives is
@@ -68,100 +59,51 @@ int64_t physical_of(const vm::VirtualMachine& m, int axis) {
          p.axes[axis].home_backoff_steps;
 }
 
-std::string bytes_of(const std::string& utf8) {  // code points 0..255, one byte each
-  std::string out;
-  for (size_t i = 0; i < utf8.size(); ++i) {
-    const auto c = static_cast<unsigned char>(utf8[i]);
-    if (c < 0x80) {
-      out.push_back(static_cast<char>(c));
-    } else if ((c & 0xE0) == 0xC0 && i + 1 < utf8.size()) {
-      out.push_back(static_cast<char>(((c & 0x1F) << 6) | (utf8[++i] & 0x3F)));
-    } else {
-      throw std::runtime_error("send_raw holds a character above U+00FF");
-    }
+// The virtual machine, driven as a host would, as the case runner sees it.
+class VmUnderTest : public protocol_cases::MachineUnderTest {
+ public:
+  explicit VmUnderTest(vm::VirtualMachine& m) : m_(m), host_(m) {}
+  void send_raw(const std::string& bytes) override { m_.feed(bytes); }
+  std::string next_line(uint64_t timeout_ms) override {
+    return host_.next_line(static_cast<double>(timeout_ms) * 1e-3);
   }
-  return out;
-}
+  void run_for_ms(uint64_t ms) override { m_.run_until(m_.now_us() + ms * 1000); }
+  std::string unread() override {
+    const std::string line = host_.next_line(0);
+    return m_.has_output() ? line + m_.take_output() : line;
+  }
+  void force_switch(int axis, int state) override { m_.force_switch(axis, state); }
+  bool coils_on(int axis) override { return m_.mechanism().axis(axis).coils() != 0; }
+  void place(int axis, int64_t physical) override {
+    m_.place(axis, carriage_mm_for(m_.options().profile, axis, physical));
+  }
+  int64_t physical(int axis) override { return physical_of(m_, axis); }
+  std::string fault() override {
+    const vm::VmStats s = m_.stats();
+    for (int a = 0; a < 3; ++a) {
+      if (s.mechanism.axes[a].illegal_transitions > 0 || s.mechanism.axes[a].illegal_patterns > 0) {
+        return std::string("illegal coil patterns on axis ") + "xyz"[a];
+      }
+    }
+    return "";
+  }
+
+ private:
+  vm::VirtualMachine& m_;
+  vmtest::Driver host_;
+};
 
 // Runs one case; "" on success, else what went wrong.
 std::string run_case(const json& c, const json& doc) {
   vm::VmOptions o;
   o.profile = cases_profile(doc.at("config"));
   o.stop_margin_mm = 1e6;  // the cases' mechanism has no hard stops
-  json start = doc.value("defaults", json::object()).value("start", json::object());
-  if (c.contains("start")) start.update(c["start"]);
-  for (int a = 0; a < 3; ++a) o.start_mm[a] = carriage_mm_for(o.profile, a, 30);
-  for (auto it = start.begin(); it != start.end(); ++it) {
-    const int a = axis_index(it.key());
-    o.start_mm[a] = carriage_mm_for(o.profile, a, it.value().get<int64_t>());
-  }
+  const std::array<int64_t, 3> start =
+      protocol_cases::start_of(c, doc.value("defaults", json::object()));
+  for (int a = 0; a < 3; ++a) o.start_mm[a] = carriage_mm_for(o.profile, a, start[a]);
   vm::VirtualMachine m(o);
-  vmtest::Driver host(m);
-  int dones_pending = 0;
-  int index = 0;
-  for (const json& step : c.at("steps")) {
-    const std::string where = "step " + std::to_string(index++) + " " + step.dump() + ": ";
-    const double timeout_s = step.value("timeout_ms", 2000) * 1e-3;
-    if (step.contains("send")) {
-      host.send(step["send"].get<std::string>());
-    } else if (step.contains("send_raw")) {
-      m.feed(bytes_of(step["send_raw"].get<std::string>()));
-    } else if (step.contains("expect")) {
-      const std::regex re(step["expect"].get<std::string>());
-      for (;;) {
-        const std::string line = host.next_line(timeout_s);
-        if (line.empty()) return where + "no line came";
-        if (std::regex_search(line, re)) break;
-        if (line.rfind("DONE ", 0) == 0) {
-          ++dones_pending;
-          continue;
-        }
-        return where + "got \"" + line + "\"";
-      }
-    } else if (step.contains("wait_done")) {
-      const int want = step["wait_done"].get<int>();
-      while (dones_pending < want) {
-        const std::string line = host.next_line(step.value("timeout_ms", 10000) * 1e-3);
-        if (line.empty()) return where + "only " + std::to_string(dones_pending) + " DONE lines";
-        if (line.rfind("DONE ", 0) != 0) return where + "got \"" + line + "\" before the DONEs";
-        ++dones_pending;
-      }
-      dones_pending -= want;
-    } else if (step.contains("wait_ms")) {
-      m.run_until(m.now_us() + step["wait_ms"].get<uint64_t>() * 1000);
-    } else if (step.contains("quiet_ms")) {
-      m.run_until(m.now_us() + step["quiet_ms"].get<uint64_t>() * 1000);
-      const std::string line = host.next_line(0);
-      if (!line.empty() || m.has_output()) return where + "got \"" + line + m.take_output() + "\"";
-    } else if (step.contains("switch")) {
-      const json& s = step["switch"];
-      const int a = axis_index(s.at("axis").get<std::string>());
-      m.force_switch(a, s.at("closed").is_null() ? -1 : s.at("closed").get<bool>() ? 1 : 0);
-    } else if (step.contains("coils")) {
-      const json& s = step["coils"];
-      const bool on = m.mechanism().axis(axis_index(s.at("axis").get<std::string>())).coils() != 0;
-      if (on != s.at("on").get<bool>()) return where + "coils are " + (on ? "on" : "off");
-    } else if (step.contains("place")) {
-      for (auto it = step["place"].begin(); it != step["place"].end(); ++it) {
-        const int a = axis_index(it.key());
-        m.place(a, carriage_mm_for(o.profile, a, it.value().get<int64_t>()));
-      }
-    } else if (step.contains("physical")) {
-      for (auto it = step["physical"].begin(); it != step["physical"].end(); ++it) {
-        const int64_t p = physical_of(m, axis_index(it.key()));
-        if (p != it.value().get<int64_t>()) return where + it.key() + " is at " + std::to_string(p);
-      }
-    } else {
-      return where + "unknown step";
-    }
-  }
-  const vm::VmStats s = m.stats();
-  for (int a = 0; a < 3; ++a) {
-    if (s.mechanism.axes[a].illegal_transitions > 0 || s.mechanism.axes[a].illegal_patterns > 0) {
-      return std::string("illegal coil patterns on axis ") + "xyz"[a];
-    }
-  }
-  return "";
+  VmUnderTest under_test(m);
+  return protocol_cases::run_steps(c, under_test);
 }
 
 TEST(VmProtocolCases, TheProfileGivesTheCoresTestConfig) {
