@@ -2,14 +2,12 @@
 // exactly as a host talks to a Pico (raw termios, READY, HOME, MOVEs paced by FREE:), a handful of
 // bad commands that must each get an ERR and move nothing, and the trace it writes compared with
 // the figure that was sent: every point within one step plus the backlash.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
 #include <stdlib.h>
 #include <sys/wait.h>
-#include <termios.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -23,6 +21,7 @@
 #include <vector>
 
 #include "ink/ink_json.h"
+#include "link/posix_io.h"
 #include "machine/profile.h"
 
 extern char** environ;
@@ -110,14 +109,9 @@ class Port {
   std::string buf_;
 };
 
+// The port opened as the host opens a Pico's: raw, non-blocking, locked (link/posix_io.h).
 int open_raw(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY);
-  if (fd < 0) return fd;
-  termios tio{};
-  tcgetattr(fd, &tio);
-  cfmakeraw(&tio);
-  tcsetattr(fd, TCSANOW, &tio);
-  return fd;
+  return posix_io::open_serial(path, 115200).fd;
 }
 
 int field(const std::string& line, const std::string& key) {  // "FREE:" -> its number, or -1

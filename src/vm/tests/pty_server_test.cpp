@@ -1,13 +1,13 @@
 #include "vm/pty_server.h"
 
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>
-#include <termios.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <mutex>
+
+#include "link/posix_io.h"
 
 namespace {
 
@@ -17,14 +17,9 @@ vm::VmOptions default_options() {
   return o;
 }
 
+// The port opened as the host opens a Pico's: raw, non-blocking, locked (link/posix_io.h).
 int open_raw(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY);
-  if (fd < 0) return fd;
-  termios tio{};
-  tcgetattr(fd, &tio);
-  cfmakeraw(&tio);
-  tcsetattr(fd, TCSANOW, &tio);
-  return fd;
+  return posix_io::open_serial(path, 115200).fd;
 }
 
 // Reads until `needle` has arrived or timeout_s of wall time passed; returns all that was read.
