@@ -6,46 +6,20 @@
 #include <sstream>
 
 #include "corpus.h"
+#include "synth/font/text_util.h"
 
 namespace synth::corpus {
 namespace {
 
+using synth::font::attribute;
+
 // The text of the element that starts at `pos`, up to its closing '>' (outside quotes).
 std::string element_at(const std::string& text, size_t pos, const std::string& name) {
-  char quote = 0;
-  for (size_t i = pos; i < text.size(); ++i) {
-    char c = text[i];
-    if (quote) {
-      if (c == quote) quote = 0;
-    } else if (c == '"' || c == '\'') {
-      quote = c;
-    } else if (c == '>') {
-      return text.substr(pos, i - pos + 1);
-    }
+  const size_t end = synth::font::element_end(text, pos);
+  if (end == std::string::npos) {
+    throw CorpusError(name + ": an element at offset " + std::to_string(pos) + " never closes");
   }
-  throw CorpusError(name + ": an element at offset " + std::to_string(pos) + " never closes");
-}
-
-bool attribute(const std::string& el, const std::string& key, std::string& value) {
-  size_t pos = 0;
-  while ((pos = el.find(key, pos)) != std::string::npos) {
-    bool starts = pos > 0 && std::isspace(static_cast<unsigned char>(el[pos - 1]));
-    size_t i = pos + key.size();
-    while (i < el.size() && std::isspace(static_cast<unsigned char>(el[i]))) ++i;
-    if (starts && i + 1 < el.size() && el[i] == '=') {
-      ++i;
-      while (i < el.size() && std::isspace(static_cast<unsigned char>(el[i]))) ++i;
-      char q = el[i];
-      if (q == '"' || q == '\'') {
-        size_t end = el.find(q, i + 1);
-        if (end == std::string::npos) return false;
-        value = el.substr(i + 1, end - i - 1);
-        return true;
-      }
-    }
-    pos += key.size();
-  }
-  return false;
+  return text.substr(pos, end - pos + 1);
 }
 
 double number_attr(const std::string& el, const std::string& key, const std::string& where,

@@ -25,7 +25,7 @@ std::string file_stem(const std::string& path) {
   return dot == std::string::npos || dot == 0 ? base : base.substr(0, dot);
 }
 
-std::string element_at(const std::string& text, size_t pos, const std::string& file) {
+size_t element_end(const std::string& text, size_t pos) {
   char quote = 0;
   for (size_t i = pos; i < text.size(); ++i) {
     char c = text[i];
@@ -34,10 +34,18 @@ std::string element_at(const std::string& text, size_t pos, const std::string& f
     } else if (c == '"' || c == '\'') {
       quote = c;
     } else if (c == '>') {
-      return text.substr(pos, i - pos + 1);
+      return i;
     }
   }
-  throw FontError(file + ": an element at offset " + std::to_string(pos) + " never closes");
+  return std::string::npos;
+}
+
+std::string element_at(const std::string& text, size_t pos, const std::string& file) {
+  const size_t end = element_end(text, pos);
+  if (end == std::string::npos) {
+    throw FontError(file + ": an element at offset " + std::to_string(pos) + " never closes");
+  }
+  return text.substr(pos, end - pos + 1);
 }
 
 bool attribute(const std::string& element, const std::string& name, std::string& value) {

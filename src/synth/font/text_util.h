@@ -1,4 +1,5 @@
-// Small text helpers shared by the font readers: files, XML attributes and entities, UTF-8.
+// Small text helpers shared by the font readers (and the corpus's IAM-OnDB reader, for the XML):
+// files, XML elements, attributes and entities, UTF-8.
 #pragma once
 #include <string>
 
@@ -7,6 +8,8 @@ namespace synth::font {
 std::string read_text_file(const std::string& path);  // throws FontError naming the path
 std::string file_stem(const std::string& path);       // "/a/b/EMSAllure.svg" -> "EMSAllure"
 
+// The offset of the '>' closing the element that starts at `pos` (outside quotes); npos if none.
+size_t element_end(const std::string& text, size_t pos);
 // The element starting at `pos` ("<glyph ... />"), up to its closing '>' outside quotes.
 // Throws FontError naming `file` if it never closes.
 std::string element_at(const std::string& text, size_t pos, const std::string& file);

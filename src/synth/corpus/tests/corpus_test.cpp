@@ -157,6 +157,19 @@ TEST(IamOnDb, BrokenFilesNameStrokeAndPoint) {
   EXPECT_THROW(parse_iam_ondb_xml("<StrokeSet><Stroke><Point x=\"1\"/></Stroke></StrokeSet>"),
                CorpusError);
   EXPECT_THROW(read_iam_ondb_xml("/nonexistent.xml"), CorpusError);
+  try {  // a quote that never ends: the element never closes
+    parse_iam_ondb_xml("<StrokeSet><Stroke><Point x=\"1 y='2'/></Stroke></StrokeSet>", "q.xml");
+    FAIL() << "no error";
+  } catch (const CorpusError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("q.xml: an element at offset 19 never closes"));
+  }
+  // Attributes by whole name, either quote, spaces around '='.
+  const ink::Ink ink = parse_iam_ondb_xml(
+      "<StrokeSet><Stroke><Point xx=\"9\" x = '3' y=\"4\" time=\"1\"/></Stroke></StrokeSet>");
+  ASSERT_EQ(ink.strokes.size(), 1u);
+  ASSERT_EQ(ink.strokes[0].size(), 1u);
+  EXPECT_DOUBLE_EQ(ink.strokes[0][0].x, 3);
+  EXPECT_DOUBLE_EQ(ink.strokes[0][0].y, 4);
 }
 
 // A small word list keeps the test fast (the full dictionary is 100k words).
