@@ -27,7 +27,7 @@ std::string bytes_of(const std::string& utf8) {
     const auto c = static_cast<unsigned char>(utf8[i]);
     if (c < 0x80) {
       out.push_back(static_cast<char>(c));
-    } else if ((c & 0xE0) == 0xC0 && i + 1 < utf8.size()) {
+    } else if ((c == 0xC2 || c == 0xC3) && i + 1 < utf8.size()) {  // U+0080..U+00FF only
       out.push_back(static_cast<char>(((c & 0x1F) << 6) | (utf8[++i] & 0x3F)));
     } else {
       throw std::runtime_error("send_raw holds a character above U+00FF");
