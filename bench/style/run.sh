@@ -1,10 +1,26 @@
 #!/usr/bin/env bash
 # Builds the personal-style benchmark in a release build and runs it (docs/training.md).
-# Usage: bash bench/style/run.sh [--model FILE] [--corpus DIR] [--writers N] [--sizes 5,10,20]
-#        [--eval N] [--steps N] [--figure docs/images/style-adapt.svg] [--no-ocr]
+# Usage: bash bench/style/run.sh [--heldout-font] [--model FILE] [--corpus DIR] [--writers N]
+#        [--sizes 5,10,20] [--eval N] [--steps N] [--figure docs/images/style-adapt.svg] [--no-ocr]
+# --heldout-font: the writers are those of a corpus written in EMS Society, a stroke font the
+# shipped network never saw (bench/style/heldout/data/fonts, not in data/fonts, so never in
+# `penscript corpus`'s pretraining data), instead of /work/corpus's held-out writers.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 BUILD=${BUILD:-build/bench-rnn}
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPENSCRIPT_FIRMWARE=OFF -DBUILD_TESTING=OFF >/dev/null
-cmake --build "$BUILD" --target style_bench -j2
-OMP_WAIT_POLICY=PASSIVE "$BUILD/bench/style/style_bench" "$@"
+args=()
+heldout=0
+for a in "$@"; do
+  if [ "$a" = --heldout-font ]; then heldout=1; else args+=("$a"); fi
+done
+if [ "$heldout" = 1 ]; then
+  cmake --build "$BUILD" --target style_bench penscript -j2
+  # 40 writers of the unseen font, 4 of them held out (about 50 lines each); deterministic.
+  PENSCRIPT_DATA="$PWD/bench/style/heldout" "$BUILD/penscript" corpus -o "$BUILD/heldout-corpus" \
+    --fonts EMSSociety --writers 40 --lines 2000 --seed 3
+  args=(--corpus "$BUILD/heldout-corpus" "${args[@]}")
+else
+  cmake --build "$BUILD" --target style_bench -j2
+fi
+OMP_WAIT_POLICY=PASSIVE "$BUILD/bench/style/style_bench" "${args[@]}"

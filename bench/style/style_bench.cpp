@@ -198,11 +198,25 @@ int main(int argc, char** argv) {
     std::cout << "model " << model_path << ": step " << training.value("steps", 0) << ", valid "
               << training.value("valid_nats_per_point", 0.0) << " nats/point\n";
     const synth::corpus::Meta meta = synth::corpus::read_meta(corpus + "/meta.json");
-    if (!meta.holdout_font.empty())
+    // Which of this corpus's fonts the network never saw: not in its training corpus's fonts
+    // (bench/style/heldout holds such a font; run.sh --heldout-font makes a corpus of it).
+    const auto pretrained = training.value("corpus", nlohmann::json::object())
+                                .value("fonts", std::vector<std::string>{});
+    std::vector<std::string> unseen;
+    for (const std::string& f : meta.fonts)
+      if (std::find(pretrained.begin(), pretrained.end(), f) == pretrained.end())
+        unseen.push_back(f);
+    if (!unseen.empty()) {
+      std::cout << "note: fonts the network was never trained on:";
+      for (const auto& f : unseen) std::cout << " " << f;
+      std::cout << "\n";
+    } else if (!meta.holdout_font.empty()) {
       std::cout << "note: the corpus holds out the font " << meta.holdout_font << "\n";
-    else
-      std::cout << "note: no font was held out of this corpus (meta.json holdout_font is empty): "
-                   "only held-out writers of pretraining fonts are measured\n";
+    } else {
+      std::cout
+          << "note: every font of this corpus was in pretraining: only held-out writers "
+             "are measured (bash bench/style/run.sh --heldout-font for a font it never saw)\n";
+    }
     const size_t max_size = *std::max_element(sizes.begin(), sizes.end());
     const std::set<int> ids(meta.valid_writers.begin(), meta.valid_writers.end());
     std::map<int, Writer> writers = read_writers(corpus, ids, model, max_size + n_eval);

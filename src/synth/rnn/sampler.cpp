@@ -208,12 +208,28 @@ struct Sampler::Impl {
         size_t(options.max_points_per_char * double(std::max<size_t>(text.size(), 1))) + 10;
     int last_focus = -1;
     size_t on_focus = 0;
+    // After reading a priming line the attention may still be short of its end, and the network
+    // then first writes the priming text's last letters (seen: "Lippi - intrigues." primed, the
+    // line began "oi- intrigues."). Those pen moves are fed back as usual but are not this line's
+    // ink: it starts once the attention reaches the line's own text.
+    const int text_start = int(prefix.size());
+    bool in_text = text_start == 0;
+    size_t leftover = 0;
     for (;;) {
       bool passed = false;
       int focus = 0;
       step(l, &passed, &focus);
       const auto n = draw(l.y, sampling_bias, options.temperature, rng, pi);
       for (int d = 0; d < 3; ++d) l.s(d) = n[size_t(d)];
+      in_text = in_text || focus >= text_start || passed;
+      if (!in_text) {
+        on_focus = focus == last_focus ? on_focus + 1 : 0;
+        last_focus = focus;
+        if (++leftover < cap && on_focus <= options.max_points_on_one_char) continue;
+        out.runaway = true;  // the attention never left the priming line
+        out.offsets.push_back({0, 0, 1});
+        return out;
+      }
       const float dx = n[0] * info.norm.std[0] + info.norm.mean[0];
       const float dy = n[1] * info.norm.std[1] + info.norm.mean[1];
       const bool pen_down = !out.offsets.empty() && out.offsets.back()[2] < 0.5f;

@@ -156,6 +156,27 @@ TEST(Sampler, RunawayGuardRetriesWithHigherBiasAndStops) {
   EXPECT_LE(stuck[0].offsets.size(), 27u);
 }
 
+// What the network writes while its attention is still on the priming line is not the line's ink:
+// with an attention that never moves, a primed line has nothing of its own (the guard stops it),
+// where it used to be the priming text written again.
+TEST(Sampler, InkBeforeTheAttentionReachesTheTextIsNotTheLine) {
+  ModelFile model = initial_model(tiny_info(), 1);
+  Tensor& win_b = model.tensors.at("p/win_b");
+  for (int j = 0; j < 3; ++j) win_b.data[size_t(6 + j)] = -30.0f;
+  const Sampler sampler(model, "<looping>");
+  Priming p;
+  p.line = testing::synthetic_lines({"ba"}, 9).at(0);
+  SampleOptions o;
+  o.max_points_per_char = 10;
+  o.max_retries = 0;
+  const auto primed = sampler.sample({"abc"}, o, &p);
+  EXPECT_TRUE(primed[0].runaway);
+  ASSERT_EQ(primed[0].offsets.size(), 1u);
+  EXPECT_EQ(primed[0].offsets[0][2], 1.0f);
+  // Unprimed, the same network writes (runaway) ink of its own.
+  EXPECT_GT(sampler.sample({"abc"}, o)[0].offsets.size(), 10u);
+}
+
 // A network that scribbles: huge variances and the pen never lifts, so pen-down jumps of over 4
 // x-heights come at once. The guard must catch it and the higher bias of a retry (variances shrink
 // by exp(-bias)) must give a line that is not a scribble.
