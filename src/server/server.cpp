@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "adapt_job.h"
 #include "api_error.h"
 #include "drawing_library.h"
 #include "event_hub.h"
@@ -29,6 +30,7 @@ struct Server::Impl {
   std::unique_ptr<Store> store;
   EventHub hub;
   std::unique_ptr<Session> session;
+  std::unique_ptr<AdaptJob> adapt;  // before styles, which asks it, and so destroyed after it
   std::unique_ptr<Styles> styles;
   std::thread thread;
   int bound_port = 0;
@@ -150,6 +152,7 @@ void Server::Impl::routes() {
     return json{{"jobs", jobs}};
   });
   add_style_routes(http, *styles);
+  add_adapt_routes(http, *adapt);
   get("/api/drawings", [this] { return session->drawings().list(); });
   post("/api/drawings", [this](const json& b) { return session->drawings().upload(b); });
   http.Delete(R"(/api/drawings/(\d{1,18}))",
@@ -201,7 +204,10 @@ Server::Server(ServerOptions options) : impl_(std::make_unique<Impl>()) {
   if (impl_->options.web_root.empty()) impl_->options.web_root = machine::data_dir() + "/web";
   impl_->store = std::make_unique<Store>(impl_->options.database);
   impl_->session = std::make_unique<Session>(impl_->options, *impl_->store, impl_->hub);
-  impl_->styles = std::make_unique<Styles>(*impl_->store, impl_->hub);
+  impl_->adapt = std::make_unique<AdaptJob>(*impl_->store, impl_->hub);
+  impl_->styles = std::make_unique<Styles>(
+      *impl_->store, impl_->hub,
+      [a = impl_->adapt.get()](const std::string& s) { return a->adapted(s); });
   impl_->http.set_payload_max_length(
       std::max(impl_->options.max_body_bytes, impl_->upload_body_limit()));
   impl_->http.set_read_timeout(10, 0);

@@ -50,11 +50,14 @@ ink::Ink stored_ink(const SampleRecord& rec) {
 struct Styles::Impl {
   Store& store;
   EventHub& hub;
+  std::function<bool(const std::string&)> adapted;
   fs::path priming_dir;  // files the network is primed from, one per stored line asked for
-  Impl(Store& s, EventHub& h) : store(s), hub(h) {}
+  Impl(Store& s, EventHub& h, std::function<bool(const std::string&)> a)
+      : store(s), hub(h), adapted(std::move(a)) {}
 };
 
-Styles::Styles(Store& store, EventHub& hub) : impl_(std::make_unique<Impl>(store, hub)) {
+Styles::Styles(Store& store, EventHub& hub, std::function<bool(const std::string&)> adapted)
+    : impl_(std::make_unique<Impl>(store, hub, std::move(adapted))) {
   impl_->priming_dir =
       fs::temp_directory_path() / ("penscript-priming-" + std::to_string(getpid()));
 }
@@ -70,7 +73,9 @@ json Styles::list() {
     json lines = json::array();
     for (const SampleRecord& r : impl_->store.samples(name))
       lines.push_back({{"id", r.id}, {"text", r.text}});
-    styles.push_back({{"style", name}, {"samples", lines.size()}, {"lines", lines}});
+    const bool adapted = impl_->adapted && impl_->adapted(name);
+    styles.push_back(
+        {{"style", name}, {"samples", lines.size()}, {"lines", lines}, {"adapted", adapted}});
   }
   return {{"styles", styles}};
 }

@@ -4,6 +4,7 @@
 #pragma once
 #include <httplib.h>
 
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -15,12 +16,14 @@ class EventHub;
 
 class Styles {
  public:
-  Styles(Store& store, EventHub& hub);
+  // `adapted`: whether a style has a post-trained style file (AdaptJob::adapted), which list()
+  // reports so the Write page can offer it; empty: none has.
+  Styles(Store& store, EventHub& hub, std::function<bool(const std::string&)> adapted = {});
   ~Styles();
   Styles(const Styles&) = delete;
   Styles& operator=(const Styles&) = delete;
 
-  nlohmann::json list();                              // every style, its lines' ids and texts
+  nlohmann::json list();  // every style, its lines' ids and texts, whether it is adapted
   nlohmann::json samples(const std::string& style);   // the lines with their ink
   nlohmann::json add(const nlohmann::json& request);  // {style, text, strokes}: checked, stored
   nlohmann::json remove(int64_t id);
