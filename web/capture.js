@@ -181,13 +181,28 @@ const capture = (() => {
     return data;
   }
 
-  // The Write page's style menu: the network primed from one stored line of a style.
+  // The Write page's style menu: the network post-trained on a style (adapt.js), and the network
+  // primed from one stored line of a style. The choice stays when the menu is refilled.
   function fillWriteStyles() {
     const sel = $('#style');
-    sel.querySelectorAll('optgroup.primed').forEach((g) => g.remove());
+    const chosen = sel.value;
+    sel.querySelectorAll('optgroup.primed, optgroup.adapted').forEach((g) => g.remove());
     if ($('#engine').value !== 'rnn') {
       if (sel.selectedIndex < 0) sel.value = '';
       return;
+    }
+    const adapted = styles.filter((s) => s.adapted);
+    if (adapted.length) {
+      const g = document.createElement('optgroup');
+      g.className = 'adapted';
+      g.label = 'post-trained on your lines';
+      for (const s of adapted) {
+        const o = document.createElement('option');
+        o.value = s.style;  // the engine finds models/styles/NAME.psstyle
+        o.textContent = `${s.style}: post-trained`;
+        g.appendChild(o);
+      }
+      sel.appendChild(g);
     }
     for (const s of styles) {
       const g = document.createElement('optgroup');
@@ -201,6 +216,7 @@ const capture = (() => {
       }
       sel.appendChild(g);
     }
+    if ([...sel.options].some((o) => o.value === chosen)) sel.value = chosen;
   }
 
   async function refresh() {
@@ -211,6 +227,7 @@ const capture = (() => {
     fillStyleMenu();
     showPrompt();
     fillWriteStyles();
+    if (typeof adapt !== 'undefined') adapt.render(styles);
     await listSamples();
   }
 
