@@ -11,7 +11,7 @@ target_link_libraries(penscript_server_base PUBLIC SQLite::SQLite3 penscript_mac
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/session.cpp)
   add_library(penscript_server server.cpp session.cpp drawing_library.cpp drawing_pages.cpp
-                              styles.cpp)
+                              styles.cpp adapt_job.cpp)
   target_link_libraries(penscript_server PUBLIC penscript_server_base PkgConfig::HTTPLIB
                         nlohmann_json::nlohmann_json penscript_link penscript_vm penscript_text
                         penscript_synth penscript_plot penscript_journal PRIVATE penscript_warnings)
@@ -25,6 +25,19 @@ if(BUILD_TESTING)
                    LIBS penscript_server)
     penscript_test(server_drawing_tests SOURCES tests/drawing_api_test.cpp LIBS penscript_server)
     penscript_test(server_styles_api_tests SOURCES tests/styles_api_test.cpp LIBS penscript_server)
+  endif()
+  # Post-training from the Styles page on a tiny network. Not penscript_test(): libtorch's
+  # process-lifetime allocations look like leaks to LeakSanitizer (src/synth/rnn/CMakeLists.txt),
+  # so leak checks are off for this binary, and it needs the source folder for its data folder.
+  if(TARGET penscript_server AND TARGET penscript_rnn)
+    add_executable(server_adapt_api_tests tests/adapt_api_test.cpp
+                                          ${PROJECT_SOURCE_DIR}/src/synth/rnn/tests/asan_options.cpp)
+    target_link_libraries(server_adapt_api_tests PRIVATE penscript_server penscript_rnn
+                                                         GTest::gtest_main penscript_warnings)
+    target_compile_definitions(server_adapt_api_tests
+                               PRIVATE PENSCRIPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(server_adapt_api_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   endif()
 endif()
 
