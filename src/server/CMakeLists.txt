@@ -74,3 +74,11 @@ if(BUILD_TESTING AND PENSCRIPT_NODE AND TARGET penscript_server
   set_tests_properties(browser_capture PROPERTIES TIMEOUT 300 ENVIRONMENT
                        "PENSCRIPT_BIN=${PROJECT_BINARY_DIR}/penscript;PENSCRIPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
+if(BUILD_TESTING AND PENSCRIPT_NODE AND TARGET penscript_server AND TARGET penscript_rnn
+   AND EXISTS ${PROJECT_SOURCE_DIR}/tests/browser/adapt.test.mjs)
+  add_test(NAME browser_adapt COMMAND ${PENSCRIPT_NODE} --test
+                                      ${PROJECT_SOURCE_DIR}/tests/browser/adapt.test.mjs
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(browser_adapt PROPERTIES TIMEOUT 300 ENVIRONMENT
+                       "PENSCRIPT_BIN=${PROJECT_BINARY_DIR}/penscript;PENSCRIPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
