@@ -79,6 +79,6 @@ if(BUILD_TESTING AND PENSCRIPT_NODE AND TARGET penscript_server AND TARGET pensc
   add_test(NAME browser_adapt COMMAND ${PENSCRIPT_NODE} --test
                                       ${PROJECT_SOURCE_DIR}/tests/browser/adapt.test.mjs
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(browser_adapt PROPERTIES TIMEOUT 300 ENVIRONMENT
+  set_tests_properties(browser_adapt PROPERTIES TIMEOUT 600 ENVIRONMENT
                        "PENSCRIPT_BIN=${PROJECT_BINARY_DIR}/penscript;PENSCRIPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()

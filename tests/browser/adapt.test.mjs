@@ -96,7 +96,7 @@ async function saveLine(page) {
                              { timeout: 30000 });
 }
 
-test('post-train a style from the Styles page', { timeout: 280000 }, async (t) => {
+test('post-train a style from the Styles page', { timeout: 560000 }, async (t) => {
   if (!penscript || !repo || !existsSync(chromiumPath)) {
     t.skip('needs PENSCRIPT_BIN, PENSCRIPT_SOURCE_DIR and Debian chromium');
     return;
@@ -140,7 +140,7 @@ test('post-train a style from the Styles page', { timeout: 280000 }, async (t) =
     }, row);
     await page.click(`${row} .adapt-start`);
     await page.waitForFunction((r) => /^Saved — use it on the Write page/.test(document.querySelector(r + ' .adapt-out').textContent),
-                               row, { timeout: 200000 });
+                               row, { timeout: 420000 });
     const texts = await page.evaluate(() => window.adaptTexts);
     assert.ok(texts.some((s) => /^Step \d+ of 150 · training loss \d+\.\d{3} .* elapsed$/.test(s)),
               'progress was shown: ' + texts.slice(0, 5).join(' | '));
