@@ -27,6 +27,12 @@ if(TARGET penscript_vm AND TARGET penscript_link AND TARGET penscript_text AND T
     PUBLIC penscript_ink penscript_vm penscript_link penscript_text penscript_synth
            penscript_machine penscript_bench_faults nlohmann_json::nlohmann_json
     PRIVATE penscript_warnings)
+  # A drawing's precision (the test card, issue 12): the same measurement on an SVG or G-code file.
+  if(TARGET penscript_plot)
+    target_sources(penscript_bench_lib PRIVATE drawing_precision.cpp)
+    target_link_libraries(penscript_bench_lib PUBLIC penscript_plot)
+    target_compile_definitions(penscript_bench_lib PUBLIC PENSCRIPT_BENCH_HAS_PLOT=1)
+  endif()
 endif()
 
 if(BUILD_TESTING)
@@ -37,6 +43,12 @@ if(BUILD_TESTING)
   if(TARGET penscript_bench_lib)
     penscript_test(bench_tests SOURCES tests/backlash_test.cpp tests/vm_run_test.cpp
                    LIBS penscript_bench_lib)
+    if(TARGET penscript_plot)
+      penscript_test(drawing_precision_tests SOURCES tests/drawing_precision_test.cpp
+                     LIBS penscript_bench_lib)
+      target_compile_definitions(drawing_precision_tests
+        PRIVATE PENSCRIPT_PLOT_DATA="${PROJECT_SOURCE_DIR}/tests/data/plot")
+    endif()
   endif()
   # The smoke test: `penscript bench speed --json --tiny` prints its keys, and the look-ahead
   # planner is no slower than stop-and-go (simulated times, not wall clock).

@@ -35,12 +35,12 @@ json worst_json(const ink::DeviationReport& r, const LinePage& page) {
   return j;
 }
 
-json report_json(const ink::DeviationReport& r, const LinePage& page, const VmRun& run) {
-  // The same after the best translation: the writing's shape error without the page's registration.
-  const auto [dx, dy] = ink::best_shift(page.ink, run.trace);
+json report_json(const ink::DeviationReport& r, const ink::Ink& intended, const VmRun& run) {
+  // The same after the best translation: the shape error without the page's registration.
+  const auto [dx, dy] = ink::best_shift(intended, run.trace);
   ink::Ink shifted = run.trace;
   ink::translate(shifted, -dx, -dy);
-  const ink::DeviationReport a = ink::measure_deviation(page.ink, shifted);
+  const ink::DeviationReport a = ink::measure_deviation(intended, shifted);
   return {{"registration_shift_mm", {dx, dy}},
           {"aligned_max_deviation_mm", a.max_mm},
           {"aligned_p99_deviation_mm", a.p99_mm},
@@ -53,8 +53,7 @@ json report_json(const ink::DeviationReport& r, const LinePage& page, const VmRu
           {"samples", r.samples},
           {"drawn_strokes", run.trace.strokes.size()},
           {"job_time_s", run.job_time_s},
-          {"underruns", run.underruns},
-          {"worst", worst_json(r, page)}};
+          {"underruns", run.underruns}};
 }
 
 // The worst line: intended ink (grey, wide), drawn trace (blue), each large deviation as a red
@@ -106,39 +105,18 @@ json run_precision(const machine::Profile& profile, const PrecisionOptions& opti
       apply_shaping(page.ink, options.shaping, page.stroke_line, line_pitch_mm(options.synth));
   const machine::Job job = machine::Transform(profile).build_job(shaped);
 
-  VmRunOptions plain, compensated;
-  compensated.compensate_backlash = true;
-  const VmRun run_plain = run_on_vm(job, profile, plain);
-  const VmRun run_comp = run_on_vm(job, profile, compensated);
-  // The same machine without any backlash: what is left is step rounding and the planner.
-  machine::Profile ideal = profile;
-  for (machine::AxisProfile& a : ideal.axes) a.backlash_mm = 0;
-  const VmRun run_ideal = run_on_vm(job, ideal, plain);
+  const VmPrecision m = measure_on_vm(page.ink, job, profile);
+  const ink::DeviationReport& r_plain = m.plain_r;
+  const ink::DeviationReport& r_comp = m.compensated_r;
 
-  const ink::DeviationReport r_plain = ink::measure_deviation(page.ink, run_plain.trace);
-  const ink::DeviationReport r_comp = ink::measure_deviation(page.ink, run_comp.trace);
-  const ink::DeviationReport r_ideal = ink::measure_deviation(page.ink, run_ideal.trace);
-
-  json j = report_json(r_plain, page, run_plain);
+  json j = precision_json(m, page.ink, profile);
+  j["worst"] = worst_json(r_plain, page);
+  j["compensated"]["worst"] = worst_json(r_comp, page);
+  j["no_backlash"]["worst"] = worst_json(m.ideal_r, page);
   j["benchmark"] = "precision";
   j["engine"] = options.engine;
   j["shaping"] = shaping_name(options.shaping);
   j["lines"] = lines.size();
-  j["strokes"] = page.ink.strokes.size();
-  j["pen_down_mm"] = ink::pen_down_length(page.ink);
-  j["moves"] = job.moves.size();
-  j["backlash_mm"] = {profile.axes[0].backlash_mm, profile.axes[1].backlash_mm,
-                      profile.axes[2].backlash_mm};
-  j["compensated"] = report_json(r_comp, page, run_comp);
-  j["no_backlash"] = report_json(r_ideal, page, run_ideal);
-  j["compensated_max_deviation_mm"] = r_comp.max_mm;
-  j["compensated_p99_deviation_mm"] = r_comp.p99_mm;
-  j["compensation_max_ratio"] = r_plain.max_mm > 0 ? r_comp.max_mm / r_plain.max_mm : 0;
-  j["compensation_job_time_ratio"] =
-      run_plain.job_time_s > 0 ? run_comp.job_time_s / run_plain.job_time_s : 0;
-  j["targets"] = {{"max_uncompensated_le_0.3_mm", r_plain.max_mm <= 0.3},
-                  {"max_compensated_le_0.1_mm", r_comp.max_mm <= 0.1},
-                  {"underruns_zero", run_plain.underruns == 0 && run_comp.underruns == 0}};
   if (!options.out_dir.empty()) {
     const double magnify = 10;
     const std::string a = options.out_dir + "/bench-precision-worst-line.svg";
@@ -147,13 +125,53 @@ json run_precision(const machine::Profile& profile, const PrecisionOptions& opti
     std::snprintf(title, sizeof title,
                   "no compensation: max %.3f mm, p99 %.3f mm (red: deviations x%.0f)",
                   r_plain.max_mm, r_plain.p99_mm, magnify);
-    write_text_file(a, worst_line_svg(page, run_plain.trace, r_plain, magnify, title));
+    write_text_file(a, worst_line_svg(page, m.plain.trace, r_plain, magnify, title));
     std::snprintf(title, sizeof title,
                   "backlash compensation: max %.3f mm, p99 %.3f mm (red: deviations x%.0f)",
                   r_comp.max_mm, r_comp.p99_mm, magnify);
-    write_text_file(b, worst_line_svg(page, run_comp.trace, r_comp, magnify, title));
+    write_text_file(b, worst_line_svg(page, m.compensated.trace, r_comp, magnify, title));
     j["svg"] = {a, b};
   }
+  return j;
+}
+
+VmPrecision measure_on_vm(const ink::Ink& intended, const machine::Job& job,
+                          const machine::Profile& profile) {
+  VmRunOptions plain, compensated;
+  compensated.compensate_backlash = true;
+  // The same machine without any backlash: what is left is step rounding and the planner.
+  machine::Profile ideal = profile;
+  for (machine::AxisProfile& a : ideal.axes) a.backlash_mm = 0;
+  VmPrecision m;
+  m.plain = run_on_vm(job, profile, plain);
+  m.compensated = run_on_vm(job, profile, compensated);
+  m.ideal = run_on_vm(job, ideal, plain);
+  m.plain_r = ink::measure_deviation(intended, m.plain.trace);
+  m.compensated_r = ink::measure_deviation(intended, m.compensated.trace);
+  m.ideal_r = ink::measure_deviation(intended, m.ideal.trace);
+  return m;
+}
+
+json precision_json(const VmPrecision& m, const ink::Ink& intended,
+                    const machine::Profile& profile) {
+  const ink::DeviationReport& r_plain = m.plain_r;
+  const ink::DeviationReport& r_comp = m.compensated_r;
+  json j = report_json(r_plain, intended, m.plain);
+  j["strokes"] = intended.strokes.size();
+  j["pen_down_mm"] = ink::pen_down_length(intended);
+  j["moves"] = m.plain.moves;
+  j["backlash_mm"] = {profile.axes[0].backlash_mm, profile.axes[1].backlash_mm,
+                      profile.axes[2].backlash_mm};
+  j["compensated"] = report_json(r_comp, intended, m.compensated);
+  j["no_backlash"] = report_json(m.ideal_r, intended, m.ideal);
+  j["compensated_max_deviation_mm"] = r_comp.max_mm;
+  j["compensated_p99_deviation_mm"] = r_comp.p99_mm;
+  j["compensation_max_ratio"] = r_plain.max_mm > 0 ? r_comp.max_mm / r_plain.max_mm : 0;
+  j["compensation_job_time_ratio"] =
+      m.plain.job_time_s > 0 ? m.compensated.job_time_s / m.plain.job_time_s : 0;
+  j["targets"] = {{"max_uncompensated_le_0.3_mm", r_plain.max_mm <= 0.3},
+                  {"max_compensated_le_0.1_mm", r_comp.max_mm <= 0.1},
+                  {"underruns_zero", m.plain.underruns == 0 && m.compensated.underruns == 0}};
   return j;
 }
 

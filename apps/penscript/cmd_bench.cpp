@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/backlash.h"
+#include "bench/drawing_precision.h"
 #include "bench/faults.h"
 #include "bench/precision.h"
 #include "bench/shaping_bench.h"
@@ -25,6 +26,7 @@ struct BenchArgs {
   std::string which;
   bool json = false, tiny = false;
   std::string profile_file, out_dir = "out/bench", engine = "font", shaping = "none";
+  std::string drawing, order = "greedy";  // precision: a drawing instead of handwriting
   size_t lines = 10;
   int repeats = 3;
   uint64_t seed = 1;
@@ -49,7 +51,15 @@ void make_dir(const std::string& dir) {
 // A few lines a person reads; the full JSON is in DIR/bench-<which>.json.
 void print_summary(const std::string& which, const nlohmann::json& j) {
   auto num = [&](const char* key) { return j.contains(key) ? j[key].get<double>() : -1.0; };
-  if (which == "precision") {
+  if (which == "precision" && j.contains("drawing")) {
+    std::printf(
+        "precision (%s, order %s): max %.3f mm, p99 %.3f mm without compensation; "
+        "max %.3f mm, p99 %.3f mm with it; pen-up travel %.0f mm -> %.0f mm\n",
+        j["drawing"].get<std::string>().c_str(), j["order"].get<std::string>().c_str(),
+        num("max_deviation_mm"), num("p99_deviation_mm"), num("compensated_max_deviation_mm"),
+        num("compensated_p99_deviation_mm"), num("pen_up_before_mm"), num("pen_up_after_mm"));
+    std::printf("worst: %s\n", j["worst"].dump().c_str());
+  } else if (which == "precision") {
     std::printf(
         "precision (%s, %zu lines): max %.3f mm, p99 %.3f mm without compensation; "
         "max %.3f mm, p99 %.3f mm with it\n",
@@ -132,7 +142,15 @@ int run_bench(const BenchArgs& a) {
   so.seed = a.seed;
   so.x_height_mm = a.size;
   nlohmann::json j;
-  if (a.which == "precision") {
+  if (!a.drawing.empty() && a.which != "precision") {
+    throw std::invalid_argument("--drawing is for bench precision");
+  }
+  if (a.which == "precision" && !a.drawing.empty()) {
+    bench::DrawingPrecisionOptions o;
+    o.file = a.drawing;
+    o.order = plot::order_from_string(a.order);
+    j = bench::run_drawing_precision(profile, o);
+  } else if (a.which == "precision") {
     bench::PrecisionOptions o;
     o.engine = a.engine;
     o.synth = so;
@@ -179,7 +197,8 @@ int run_bench(const BenchArgs& a) {
                                 "': precision, speed, synth, backlash, shaping or faults");
   }
   j["profile"] = profile.name;
-  const std::string path = a.out_dir + "/bench-" + a.which + ".json";
+  const std::string path =
+      a.out_dir + "/bench-" + a.which + (a.drawing.empty() ? "" : "-drawing") + ".json";
   bench::write_text_file(path, j.dump(2) + "\n");
   if (a.json) {
     std::cout << j.dump() << std::endl;
@@ -208,6 +227,13 @@ const app::CommandRegistration kBench{app::Command{
           ->capture_default_str();
       sub.add_option("--shaping", a->shaping, "job shaping: none, simplify, order or all")
           ->capture_default_str();
+      sub.add_option("--drawing", a->drawing,
+                     "precision: an SVG or G-code file instead of handwriting (placed as "
+                     "`penscript plot FILE` places it)")
+          ->check(CLI::ExistingFile);
+      sub.add_option("--order", a->order, "precision --drawing: stroke order: greedy, 2opt, none")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"greedy", "2opt", "none"}));
       sub.add_option("--lines", a->lines, "precision: how many lines (1-10)")
           ->capture_default_str()
           ->check(CLI::Range(1, 10));
