@@ -51,6 +51,8 @@ FaultRun run_with_faults(const machine::Job& job, const machine::Profile& profil
     out.job_time_s = transport.now_s() - t0;
     out.end_s = transport.now_s();
   } catch (const link::LinkError& e) {
+    // connect() failed, or run() refused the job before sending it: it did not run.
+    out.connected = false;
     out.connect_error = e.what();
   }
   // Whatever the machine still has queued (after a lost link) is drawn too: the trace is the

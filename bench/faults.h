@@ -20,8 +20,8 @@ namespace bench {
 ink::Ink fault_page(int strokes = 24);
 
 struct FaultRun {
-  bool connected = false;
-  std::string connect_error;  // connect() failed: the job did not run
+  bool connected = false;     // connected, and the job was streamed
+  std::string connect_error;  // connect() failed or run() refused the job: it did not run
   link::StreamResult result;  // the job's, HOME first
   ink::Ink trace;             // what the pen drew
   vm::VmStats stats;          // bytes dropped, corrupted, duplicated; resets

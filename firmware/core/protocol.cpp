@@ -1,5 +1,7 @@
 #include "protocol.h"
 
+#include "crc32.h"
+
 namespace fw {
 
 const char* error_text(ErrorCode code) {
@@ -88,6 +90,11 @@ bool is_digit(char c) {
 }
 char upper(char c) {
   return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c;
+}
+int hex_value(char c) {
+  if (is_digit(c)) return c - '0';
+  const char u = upper(c);
+  return (u >= 'A' && u <= 'F') ? u - 'A' + 10 : -1;
 }
 
 struct Word {
@@ -247,19 +254,19 @@ Envelope open_envelope(const char* text, size_t len) {
     e.outcome = Envelope::Outcome::kBadChecksum;  // a numbered line must carry a checksum
     return e;
   }
-  uint8_t x = 0;
-  for (size_t k = 0; k < star; ++k) x = static_cast<uint8_t>(x ^ static_cast<uint8_t>(text[k]));
+  // Exactly kCrcDigits hex digits (either case) after the star, then only spaces.
   size_t end = len;
   while (end > star + 1 && is_space(text[end - 1])) --end;
   uint32_t given = 0;
-  bool digits = end > star + 1;
+  bool digits = end - (star + 1) == kCrcDigits;
   for (size_t k = star + 1; k < end && digits; ++k) {
-    if (!is_digit(text[k]) || given > 255)
+    const int v = hex_value(text[k]);
+    if (v < 0)
       digits = false;
     else
-      given = given * 10 + static_cast<uint32_t>(text[k] - '0');
+      given = (given << 4) | static_cast<uint32_t>(v);
   }
-  if (!digits || given != x) {
+  if (!digits || given != crc32(text, star)) {
     e.outcome = Envelope::Outcome::kBadChecksum;
     return e;
   }

@@ -87,7 +87,8 @@ struct ParseResult {
 // One line (without its newline) into a command. Case-insensitive; spaces and tabs separate words.
 ParseResult parse_command(const char* text, size_t len);
 
-// The integrity layer: `N<number> <command>*<checksum>`, checksum = XOR of every byte before '*'.
+// The integrity layer: `N<number> <command>*<crc>`, crc = the CRC-32 (crc32.h) of every byte before
+// '*', as 8 hex digits.
 struct Envelope {
   enum class Outcome : uint8_t {
     kPlain,

@@ -36,9 +36,9 @@ std::string without_newline(std::string s) {
 
 // Refusals that say the line came damaged, not that the command is wrong: find where numbering
 // stands and send on. The streamer only makes well-formed lines, so a parse error (codes 1-8, 15)
-// means bytes were lost or changed on the way in a way the 8-bit checksum missed (two faults in
-// one line can cancel out), and a full queue (9) follows a damaged FREE. Only "not homed", "out of
-// range" and "alarm" are about the command itself.
+// means a line was damaged on the way (a numbered line's damage is refused by its CRC first, so
+// this is a plain control line's), and a full queue (9) follows a damaged FREE. Only "not homed",
+// "out of range" and "alarm" are about the command itself.
 bool transient(long code) {
   return code != 10 && code != 11 && code != 12;
 }
@@ -274,6 +274,15 @@ class Streamer::Run {
                     "the machine is in ALARM (its ALARM message came damaged): all motion "
                     "stopped; it needs HOME before anything else.");
     }
+    if (machine_homed_ && !m.homed && !unhomed_once_) {
+      // Replies carry no checksum, and one flipped bit turns HOMED:1 into HOMED:0: ask again
+      // before calling it a reset. A reset firmware refuses every numbered line meanwhile (its
+      // numbering starts at 1 again), so nothing runs while the answer is awaited.
+      unhomed_once_ = true;
+      link_.write("STATUS\n");
+      return;
+    }
+    if (m.homed) unhomed_once_ = false;
     if (machine_homed_ && !m.homed) {
       return finish(Outcome::kReset,
                     "the machine says it is not homed any more (it restarted, and its banner "
@@ -403,7 +412,10 @@ class Streamer::Run {
       machine_homed_ = status && status->homed;
     } else {
       if (e < log_.first()) {
-        // It wants a line it has already run: its numbering started again.
+        // It wants a line it has already run: its numbering started again, or both RESENDs lost
+        // the same digit on the way. A reset also clears HOMED: a fence saying HOMED:1 means
+        // damage, so ask again.
+        if (!status || status->homed) return start_resync();
         return finish(Outcome::kReset,
                       "the machine's line numbering started again at " + std::to_string(e) +
                           " (it restarted, and its banner came damaged): its position is lost; "
@@ -517,6 +529,7 @@ class Streamer::Run {
   int no_resend_rounds_ = 0;  // fences in a row without two agreeing RESENDs
   std::vector<long> resend_seen_;
   bool swallow_ok_ = false;
+  bool unhomed_once_ = false;  // a STATUS said HOMED:0 on a homed machine; a second one is a reset
 
   double ack_since_ = -1;  // when the oldest unanswered line went out, -1 when none waits
   double last_heard_ = 0, probe_at_ = -1;

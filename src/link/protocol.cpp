@@ -1,7 +1,11 @@
 #include "protocol.h"
 
+#include <cinttypes>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
+
+#include "firmware/core/crc32.h"  // the firmware's own code: the same CRC by construction
 
 namespace penscript::link {
 
@@ -72,9 +76,9 @@ const char* error_text(long code) {
 
 std::string numbered_line(long number, const std::string& command) {
   const std::string body = "N" + std::to_string(number) + " " + command;
-  unsigned x = 0;
-  for (unsigned char c : body) x ^= c;
-  return body + "*" + std::to_string(x) + "\n";
+  char crc[fw::kCrcDigits + 1];
+  std::snprintf(crc, sizeof crc, "%08" PRIX32, fw::crc32(body.data(), body.size()));
+  return body + "*" + crc + "\n";
 }
 
 Message parse_message(const std::string& line) {

@@ -105,16 +105,27 @@ MachineInfo Streamer::connect() {
     }
     pending_.clear();
   }
-  try {
-    for (const Message& m : immediate("LIMITS\n")) {
-      if (m.kind != Message::Kind::kLimits) continue;
-      info_.max_x = m.x;
-      info_.max_y = m.y;
-      info_.max_z = m.z;
-      if (m.capacity > 0) info_.capacity = m.capacity;
+  // Replies carry no checksum, and a LIMITS line that lost a digit on the way still reads as one
+  // (and would refuse a job that fits): it counts only when two answers in a row agree.
+  std::string previous;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    try {
+      for (const Message& m : immediate("LIMITS\n")) {
+        if (m.kind != Message::Kind::kLimits) continue;
+        if (m.line != previous) {
+          previous = m.line;
+          continue;
+        }
+        info_.max_x = m.x;
+        info_.max_y = m.y;
+        info_.max_z = m.z;
+        if (m.capacity > 0) info_.capacity = m.capacity;
+        return info_;
+      }
+    } catch (const LinkError&) {
+      // A firmware without LIMITS still streams; only the early limit check is lost.
+      break;
     }
-  } catch (const LinkError&) {
-    // A firmware without LIMITS still streams; only the early limit check is lost.
   }
   return info_;
 }

@@ -1,16 +1,18 @@
 // A stand-in for the firmware behind a Transport, in simulated time, answering as docs/protocol.md
 // says: a queue of `capacity` commands, each MOVE taking `move_s` seconds, HOME `home_s`; lines
 // reach it `latency_s` after they are written and replies come back as late; numbered lines
-// (N<n> ...*<checksum>) are checked as the firmware does. It records what a streamer must never do
+// (N<n> ...*<crc>) are checked as the firmware does. It records what a streamer must never do
 // (send a queued command into a full queue). The real firmware's own behaviour under faults is
 // tested on the virtual machine (src/link/tests/fault_test.cpp).
 #pragma once
 #include <cctype>
+#include <cstdio>
 #include <deque>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "firmware/core/crc32.h"
 #include "link/transport.h"
 
 namespace link_test {
@@ -129,9 +131,10 @@ class FakeFirmware : public link::Transport {
     if (line.size() < 2 || line[0] != 'N' || !isdigit(static_cast<unsigned char>(line[1])))
       return true;
     const size_t star = line.find('*'), space = line.find(' ');
-    unsigned x = 0;
-    for (size_t i = 0; i < star && i < line.size(); ++i) x ^= static_cast<unsigned char>(line[i]);
-    if (star == std::string::npos || line.substr(star + 1) != std::to_string(x)) {
+    char crc[9] = "";
+    if (star != std::string::npos)
+      std::snprintf(crc, sizeof crc, "%08X", static_cast<unsigned>(fw::crc32(line.data(), star)));
+    if (star == std::string::npos || line.substr(star + 1) != crc) {
       emit("ERR 13 bad checksum RESEND:" + std::to_string(expected_line_));
       return false;
     }

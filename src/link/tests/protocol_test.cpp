@@ -63,13 +63,14 @@ TEST(Protocol, OnlyAnExactReplyIsTakenForOne) {
   EXPECT_FALSE(link::parse_message("ERR 99 bad checksum").exact);
 }
 
-TEST(Protocol, NumberedLinesCarryTheFirmwaresChecksum) {
-  EXPECT_EQ(link::numbered_line(1, "HOME"), "N1 HOME*80\n");  // docs/protocol.md's example
+TEST(Protocol, NumberedLinesCarryTheFirmwaresCrc) {
+  // docs/protocol.md's example; zlib's CRC-32: python3 -c "import zlib; print('%08X' %
+  // zlib.crc32(b'N1 HOME'))"
+  EXPECT_EQ(link::numbered_line(1, "HOME"), "N1 HOME*E1B8142E\n");
+  EXPECT_EQ(link::numbered_line(0, "STATUS"), "N0 STATUS*8013A5E3\n");
   const std::string l = link::numbered_line(1234, "MOVE X:1 Y:2 Z:3");
   EXPECT_EQ(l.rfind("N1234 MOVE X:1 Y:2 Z:3*", 0), 0u);
-  unsigned x = 0;
-  for (char c : l.substr(0, l.find('*'))) x ^= static_cast<unsigned char>(c);
-  EXPECT_EQ(l.substr(l.find('*') + 1), std::to_string(x) + "\n");
+  EXPECT_EQ(l.size(), l.find('*') + 1 + 8 + 1) << "8 hex digits and the line end";
 }
 
 TEST(Protocol, MoveLinesAreThePapersFormat) {
