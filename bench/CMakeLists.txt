@@ -38,6 +38,7 @@ endif()
 if(BUILD_TESTING)
   if(TARGET penscript_bench_faults)
     penscript_test(fault_tests SOURCES tests/faults_test.cpp tests/stroke_match_test.cpp
+                               tests/home_check_test.cpp
                    LIBS penscript_bench_faults)
   endif()
   if(TARGET penscript_bench_lib)

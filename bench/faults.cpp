@@ -165,6 +165,27 @@ json run_faults_bench(const machine::Profile& profile, const FaultsBenchOptions&
                       {"strokes_doubled", m.doubled}});
   }
   out["events"] = events;
+
+  // A motor skipping steps: the trace shifts, and the end-of-job home check must say by how much.
+  json skips = json::array();
+  for (const std::string spec : {"skip=0.0002,seed=1", "skip=0.001,seed=1"}) {
+    link::StreamOptions so;
+    so.home_check = true;
+    const FaultRun r = run_with_faults(job, profile, vm::parse_faults(spec), so);
+    json slipped = json::array(), drift = json::array();
+    for (int a = 0; a < 3; ++a) {
+      slipped.push_back(r.stats.mechanism.axes[static_cast<size_t>(a)].slipped_steps);
+      drift.push_back(r.result.home_check.drift[a]);
+    }
+    skips.push_back({{"spec", spec},
+                     {"outcome", r.connected ? outcome_name(r.result.outcome) : "connect"},
+                     {"slipped_half_steps", slipped},
+                     {"check_reported", r.result.home_check.reported},
+                     {"drift_steps", drift},
+                     {"lost_steps", r.result.home_check.lost_steps()},
+                     {"check", r.result.home_check.text()}});
+  }
+  out["skips"] = skips;
   return out;
 }
 

@@ -50,6 +50,7 @@ struct WriteArgs {
   double margin = 12, line_spacing = 0;
   size_t chars_per_line = 0;
   bool dry_run = false, show_travel = false, servo = false;
+  bool home_check = true;  // home after the last page and report steps lost (--no-home-check)
   std::string svg, gcode, ink_file, trace_file, job_file;
   int only_page = 0;
   std::string journal_path;  // empty: journal::Journal::default_path()
@@ -255,6 +256,8 @@ int stream_pages(const WriteArgs& a, const machine::Profile& profile, std::vecto
     // Each page is its own job; a second page needs no second homing (the position is known).
     link::StreamOptions& page_options = streamer.options();
     page_options.home = k == 0;
+    // After the last page the machine homes once more and says whether steps were lost.
+    page_options.home_check = a.home_check && k + 1 == jobs.size();
     page_options.move_time_s = machine::move_times_s(plan.job, profile);
     for (double& t_s : page_options.move_time_s) t_s /= speed;  // in the link's (wall) time
 #ifdef PENSCRIPT_WRITE_HAS_VM
@@ -297,6 +300,22 @@ int stream_pages(const WriteArgs& a, const machine::Profile& profile, std::vecto
         stderr,
         "page %zu/%zu: %zu of %zu moves done in %s (machine time), %.1f mm drawn, %zu underruns\n",
         i + 1, pages, p.done, p.total, clock_text(machine_s).c_str(), p.drawn_mm, p.underruns);
+    if (r.outcome == link::StreamResult::Outcome::kDone && page_options.home_check) {
+      const link::HomeCheck& hc = r.home_check;
+      if (!hc.reported) {
+        std::fprintf(stderr,
+                     "home check: no report came from the machine (its DRIFT line was "
+                     "lost or damaged, or it was not homed)\n");
+      } else if (hc.lost_steps()) {
+        std::fprintf(stderr,
+                     "home check: %s; the strokes drawn after the steps were lost are shifted by "
+                     "as much (a stalled or overloaded motor, or too high a speed)\n",
+                     hc.text().c_str());
+        code = 4;
+      } else {
+        std::fprintf(stderr, "home check: %s\n", hc.text().c_str());
+      }
+    }
     if (r.outcome != link::StreamResult::Outcome::kDone) {
       const size_t done = plan.original_done(p.done), total = jobs[k].job.moves.size();
       const std::string where = p.stroke < 0 ? "before the first stroke"
@@ -599,6 +618,8 @@ const app::CommandRegistration kWrite{app::Command{
       sub.add_option("--vm-faults", a->vm_faults,
                      "faults the virtual machine injects, as `penscript vm --faults`: "
                      "drop=P,corrupt=P,dup=P,skip=P,reset-at=S,close-at=S,switch-at=AXIS@S,seed=N");
+      sub.add_flag("!--no-home-check", a->home_check,
+                   "do not home after the last page to check for lost steps");
       sub.add_option("--engine", a->engine, "handwriting engine")->capture_default_str();
       sub.add_option("--style", a->style, "engine style (a font, writer=N, a style file)");
       sub.add_option("--seed", a->seed, "same seed, same handwriting")->capture_default_str();

@@ -2,6 +2,7 @@
 #pragma once
 #include <stdint.h>
 
+#include "hal.h"
 #include "spsc_ring.h"
 
 namespace fw {
@@ -11,6 +12,10 @@ struct Event {
   uint8_t code = 0;  // AlarmCode for kAlarm
   uint8_t axis = 0;  // the axis whose switch raised the alarm
   uint32_t id = 0;   // the finished command's ID for kDone
+  // kDone of a HOME that began on a homed machine: per axis, how many steps the firmware's count
+  // was off where the switch closed (0: no step lost since the last homing). See Stepper.
+  bool checked = false;
+  int32_t drift[kAxisCount] = {0, 0, 0};
 };
 
 // At most one DONE per queued block plus an alarm and a stop are ever outstanding (the main loop

@@ -82,6 +82,15 @@ void Firmware::drain_events() {
     LineText line;
     switch (e->kind) {
       case Event::Kind::kDone:
+        if (e->checked) {
+          // The skipped-step check of a HOME on a homed machine, just before its DONE.
+          line.add("DRIFT").ufield("ID", e->id);
+          for (int a = 0; a < kAxisCount; ++a) {
+            const char key[2] = {kAxisNames[a], '\0'};
+            line.field(key, e->drift[a]);
+          }
+          line.add('\n');
+        }
         line.add("DONE").ufield("ID", e->id).ufield("FREE", queue_.free_slots());
         break;
       case Event::Kind::kAlarm:
@@ -105,7 +114,7 @@ void Firmware::drain_events() {
     } else if (event.kind == Event::Kind::kStopped && stop_pending_) {
       stop_pending_ = false;
       shared_.hold.store(false, std::memory_order_relaxed);
-      reset_planner();  // the queue is empty; plan on from where the machine came to rest
+      reset_planner();           // the queue is empty; plan on from where the machine came to rest
       planned_homed_ = homed();  // a HOME that was discarded or cut short homed nothing
       if (stop_numbered_) {
         last_line_ = stop_number_;

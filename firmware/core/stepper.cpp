@@ -164,6 +164,8 @@ void Stepper::start_next_block() {
                        std::memory_order_release);
     if (b.kind == BlockKind::kHome) {
       v2_ = v_ = 0;
+      home_checks_ = shared_.homed.load(std::memory_order_relaxed);
+      for (int32_t& d : home_drift_) d = 0;
       shared_.homed.store(false, std::memory_order_release);
       home_order_ = 0;
       begin_home_axis();
@@ -203,6 +205,10 @@ void Stepper::finish_block() {
   Event e;
   e.kind = Event::Kind::kDone;
   e.id = block_->id;
+  if (block_->kind == BlockKind::kHome && home_checks_) {
+    e.checked = true;
+    for (int a = 0; a < kAxisCount; ++a) e.drift[a] = home_drift_[a];
+  }
   report(e);
   queue_.tail.store(queue_.tail.load(std::memory_order_relaxed) + 1, std::memory_order_release);
   block_ = nullptr;
@@ -307,9 +313,14 @@ void Stepper::begin_home_axis() {
     stage_ = Stage::kPreBackoff;
     home_count_ = config_.axis[a].home_backoff > 0 ? config_.axis[a].home_backoff : 1;
   } else {
-    stage_ = Stage::kSeek;
-    home_count_ = 0;
+    begin_seek(a);
   }
+}
+
+void Stepper::begin_seek(int axis) {
+  stage_ = Stage::kSeek;
+  home_count_ = 0;
+  seek_dir_ = shared_.last_dir[axis].load(std::memory_order_relaxed);
 }
 
 void Stepper::home_event() {
@@ -324,13 +335,18 @@ void Stepper::home_event() {
   switch (stage_) {
     case Stage::kPreBackoff:
       step(a, false, true);
-      if (--home_count_ <= 0) {
-        stage_ = Stage::kSeek;
-        home_count_ = 0;
-      }
+      if (--home_count_ <= 0) begin_seek(a);
       break;
     case Stage::kSeek:
       if (hal_.limit_closed(a)) {
+        // Where the last homing left this switch in the count: home_backoff steps below 0, and
+        // `backlash` more when compensation is on and the seek began with the play on the away
+        // side (after a move away from the switch: the seek's first `backlash` steps, counted,
+        // only crossed the play, as the last back-off's uncounted ones did). Every switch closes
+        // with the play taken up toward it, so the mechanism's play itself cancels out.
+        const int32_t comp = (ax.backlash > 0 && seek_dir_ >= 0) ? ax.backlash : 0;
+        home_drift_[a] =
+            shared_.position[a].load(std::memory_order_relaxed) + ax.home_backoff + comp;
         stage_ = Stage::kBackoff;
         // The carriage closed the switch while pushed toward it, so the gear play is taken up on
         // the switch side. The back-off reverses: its first `backlash` steps only cross the play,

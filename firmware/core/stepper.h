@@ -55,6 +55,7 @@ class Stepper {
   void move_event();
   void home_event();
   void begin_home_axis();
+  void begin_seek(int axis);
   bool report(const Event& e) { return events_.push(e); }
 
   Hal& hal_;
@@ -85,6 +86,11 @@ class Stepper {
   uint8_t home_order_ = 0;  // index into kHomeOrder
   int32_t home_count_ = 0;
   uint32_t home_interval_ = 0;
+  // The skipped-step check: a HOME on a homed machine finds each switch where the count says it
+  // is, unless steps were lost since. home_drift_ is the count at the switch less that place.
+  bool home_checks_ = false;  // this HOME began homed: its drift means something
+  int8_t seek_dir_ = 0;       // the axis's last direction when its seek began
+  int32_t home_drift_[kAxisCount] = {0, 0, 0};
 
   bool stopping_ = false;
   uint32_t stop_seen_ = 0;

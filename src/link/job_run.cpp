@@ -123,7 +123,10 @@ class Streamer::Run {
     if (m.kind != Message::Kind::kOk || m.id >= 0) s_.buffer_.insert(0, line + "\n");
   }
 
-  bool all_logged() const { return next_move_ == job_.moves.size() && (!o_.home || home_logged_); }
+  bool all_logged() const {
+    return next_move_ == job_.moves.size() && (!o_.home || home_logged_) &&
+           (!o_.home_check || check_line_ > 0);
+  }
 
   // Sends lines (new, or again after a resync) while the firmware's queue has room for them.
   void fill() {
@@ -136,10 +139,14 @@ class Streamer::Run {
           machine_homed_ = false;  // homing clears HOMED until it ends
         } else if (next_move_ < job_.moves.size()) {
           log_.add(LineLog::Kind::kMove, static_cast<long>(next_move_++));
+        } else if (o_.home_check && check_line_ < 0) {
+          check_line_ = log_.add(LineLog::Kind::kHome, -1);
+          machine_homed_ = false;  // HOMED:0 while it runs is this HOME, not a reset
         } else {
           break;
         }
       }
+      result_.max_lines_kept = std::max(result_.max_lines_kept, log_.size());
       transmit(send_pos_++);
       sent_any = true;
     }
@@ -202,6 +209,14 @@ class Streamer::Run {
         return on_status(m);
       case Message::Kind::kErr:
         return on_err(m, line);
+      case Message::Kind::kDrift:
+        if (m.id == check_line_ && m.id > done_) {
+          result_.home_check.reported = true;
+          result_.home_check.drift[0] = m.x;
+          result_.home_check.drift[1] = m.y;
+          result_.home_check.drift[2] = m.z;
+        }
+        return;
       default:
         return;
     }
@@ -226,6 +241,15 @@ class Streamer::Run {
         // Stopped while homing, which lifts the pen first: this job never lowered it, and the
         // firmware takes no MOVE until it is homed again.
         result_.message += " (during homing: the pen was never lowered; HOME again first)";
+        phase_ = Phase::kFinished;
+        return;
+      }
+      if (check_line_ > 0 && accepted_ >= check_line_ && done_ >= check_line_ - 1) {
+        // Stopped during the closing home check: every move had run, the homing lifted the pen
+        // first (Z homes before X and Y), and a MOVE would be refused until a HOME succeeds.
+        result_.message +=
+            " (during the home check after the last move: the pen is up; HOME "
+            "again first)";
         phase_ = Phase::kFinished;
         return;
       }
@@ -518,6 +542,7 @@ class Streamer::Run {
   long sent_high_ = 0;    // the newest line ever sent
   size_t next_move_ = 0;  // the next move of the job to give a number
   bool home_logged_ = false;
+  long check_line_ = -1;        // the end-of-job home check's line number, once it has one
   bool homed_ = false;          // this job's HOME has finished
   bool machine_homed_ = false;  // the machine is homed, as far as this job knows
   long free_ = 1;

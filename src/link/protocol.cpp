@@ -31,6 +31,8 @@ std::string canonical(const Message& m) {
       return "OK" + (m.id >= 0 ? f("ID", m.id) : "") + f("FREE", m.free);
     case Message::Kind::kDone:
       return "DONE" + f("ID", m.id) + f("FREE", m.free);
+    case Message::Kind::kDrift:
+      return "DRIFT" + f("ID", m.id) + f("X", m.x) + f("Y", m.y) + f("Z", m.z);
     case Message::Kind::kStatus:
       return "STATUS " + m.state + f("X", m.x) + f("Y", m.y) + f("Z", m.z) + f("FREE", m.free) +
              f("HOMED", m.homed ? 1 : 0);
@@ -101,6 +103,8 @@ Message parse_message(const std::string& line) {
     m.kind = Message::Kind::kErr;
   else if (head == "ALARM")
     m.kind = Message::Kind::kAlarm;
+  else if (head == "DRIFT")
+    m.kind = Message::Kind::kDrift;
   if (m.kind == Message::Kind::kErr || m.kind == Message::Kind::kAlarm) {
     in >> m.code;
     std::getline(in, m.text);
@@ -137,6 +141,8 @@ Message parse_message(const std::string& line) {
     m.exact = is_state(m.state) && canonical(m) == line;
   } else if (m.kind == Message::Kind::kOk || m.kind == Message::Kind::kDone) {
     m.exact = m.free >= 0 && canonical(m) == line;
+  } else if (m.kind == Message::Kind::kDrift) {
+    m.exact = m.id >= 0 && canonical(m) == line;
   }
   return m;
 }

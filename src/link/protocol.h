@@ -8,12 +8,14 @@
 namespace penscript::link {
 
 struct Message {
-  enum class Kind { kReady, kOk, kDone, kStatus, kLimits, kErr, kAlarm, kOther };
+  // kDrift: "DRIFT ID:<id> X:<dx> Y:<dy> Z:<dz>", a HOME's skipped-step check (x, y, z), just
+  // before its DONE, when it began on a homed machine.
+  enum class Kind { kReady, kOk, kDone, kStatus, kLimits, kErr, kAlarm, kDrift, kOther };
   Kind kind = Kind::kOther;
   long id = -1;              // ID: on OK/DONE of a queued command
   long free = -1;            // FREE: free queue slots, when the message says
   long capacity = -1;        // QUEUE: on READY and LIMITS
-  long x = 0, y = 0, z = 0;  // STATUS position, LIMITS maxima
+  long x = 0, y = 0, z = 0;  // STATUS position, LIMITS maxima, DRIFT steps
   bool homed = false;
   std::string state;  // STATUS state word
   std::string code;   // ERR/ALARM code
@@ -22,7 +24,7 @@ struct Message {
   long resend = -1;   // RESEND: on ERR 13/14 (and 1/2 of a numbered line): the line wanted next
   // The line is exactly what the firmware prints for this message (same fields, same order, the
   // error's own text): replies carry no checksum, so a reply damaged on the way must not be read
-  // as another one. Only READY, OK, DONE, STATUS, ERR and ALARM lines can be exact.
+  // as another one. Only READY, OK, DONE, STATUS, DRIFT, ERR and ALARM lines can be exact.
   bool exact = false;
 };
 

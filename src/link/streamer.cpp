@@ -149,4 +149,30 @@ void Streamer::check_limits(const machine::Job& job) const {
   }
 }
 
+bool HomeCheck::lost_steps() const {
+  for (long d : drift) {
+    if (d > kToleranceSteps || d < -kToleranceSteps) return true;
+  }
+  return false;
+}
+
+std::string HomeCheck::text() const {
+  static const char kAxis[3] = {'X', 'Y', 'Z'};
+  std::string lost, fine;
+  for (int a = 0; a < 3; ++a) {
+    const long d = drift[a];
+    const long n = d < 0 ? -d : d;
+    if (n > kToleranceSteps) {
+      lost += std::string(lost.empty() ? "" : "; ") + kAxis[a] + " lost " + std::to_string(n) +
+              " steps (the carriage was " + std::to_string(n) + " steps " +
+              (d > 0 ? "nearer its switch" : "further from its switch") +
+              " than the firmware believed)";
+    } else {
+      fine += std::string(fine.empty() ? "" : ", ") + kAxis[a] + " " + std::to_string(d);
+    }
+  }
+  if (lost.empty()) return "no steps lost (" + fine + ")";
+  return lost + (fine.empty() ? "" : "; " + fine);
+}
+
 }  // namespace penscript::link

@@ -30,6 +30,10 @@ struct StreamOptions {
   double quiet_probe_s = 5.0;    // nothing heard this long while moving: ask STATUS, is it alive?
   double stop_timeout_s = 120.0;  // stopping and lifting the pen after an error or Ctrl-C
   bool home = true;               // HOME before the first move
+  // HOME again after the last move, and take the firmware's DRIFT report of it: whether the
+  // carriage was where the firmware believed (StreamResult::home_check). Homing lifts the pen
+  // first, so it is safe wherever the job ended.
+  bool home_check = false;
   int32_t pen_up_z = 0;           // Z target (steps) of the safe stop's pen lift
   double ack_timeout_s = 1.0;     // a numbered line unanswered this long: find where it stands
   double resync_timeout_s = 1.0;  // a resync's probes unanswered this long: probe again
@@ -52,6 +56,19 @@ struct Progress {
   size_t first_undone = 0;
 };
 
+// The end-of-job home check: per axis, the steps between where the firmware found the switch and
+// where its count said it was (DRIFT). Positive: the carriage was nearer the switch than believed
+// (steps lost moving away from it); 0: nothing lost. A real switch closes within a step or so.
+struct HomeCheck {
+  bool reported = false;  // the DRIFT came (a check was asked, the machine was homed, it finished)
+  long drift[3] = {0, 0, 0};
+  static constexpr long kToleranceSteps = 2;
+  bool lost_steps() const;
+  // "no steps lost (X 0, Y 0, Z 0)" or "X lost 16 steps (the carriage was 16 steps nearer its
+  // switch than the firmware believed); Y 0, Z 0".
+  std::string text() const;
+};
+
 struct StreamResult {
   // kReset: the machine restarted mid-job (its READY banner came): its position is lost and
   // nothing more was sent, not even a pen lift (it needs HOME first). kLinkLost: the port closed
@@ -59,12 +76,14 @@ struct StreamResult {
   enum class Outcome { kDone, kCancelled, kRefused, kAlarm, kReset, kLinkLost };
   Outcome outcome = Outcome::kDone;
   Progress progress;
-  size_t max_in_flight = 0;  // most queued commands sent and not finished at once
-  bool pen_lifted = false;   // a safe stop ended with the pen-up move done
-  std::string message;       // what went wrong, for anything but kDone
-  size_t resends = 0;        // numbered lines sent again (after the firmware asked, or a timeout)
-  size_t resyncs = 0;        // times the streamer asked the firmware where numbering stands
-  size_t garbled = 0;        // replies that came damaged (not exactly a message) and were ignored
+  size_t max_in_flight = 0;   // most queued commands sent and not finished at once
+  bool pen_lifted = false;    // a safe stop ended with the pen-up move done
+  std::string message;        // what went wrong, for anything but kDone
+  size_t resends = 0;         // numbered lines sent again (after the firmware asked, or a timeout)
+  size_t resyncs = 0;         // times the streamer asked the firmware where numbering stands
+  size_t garbled = 0;         // replies that came damaged (not exactly a message) and were ignored
+  size_t max_lines_kept = 0;  // most numbered lines held for resends at once (bounded by the queue)
+  HomeCheck home_check;       // with StreamOptions::home_check, on a job that finished
 };
 
 // What the machine said when the streamer connected.

@@ -179,5 +179,36 @@ TEST(Homing, SwitchStuckClosedIsAnAlarm) {
   EXPECT_FALSE(m.firmware().homed());
 }
 
+// The skipped-step check: a HOME on a homed machine says, before its DONE, how far from its count
+// each switch was found. Nothing lost: 0. A carriage that is not where the count says: the
+// difference, in steps (positive: nearer the switch than believed).
+TEST(Homing, AHomeOnAHomedMachineReportsTheDriftOfEachAxis) {
+  FakeMachine m;
+  m.set_physical(kX, 30);
+  m.boot();
+  m.next_line();
+  EXPECT_EQ(m.command("HOME"), "OK ID:1 FREE:31");
+  EXPECT_EQ(m.next_line(), "DONE ID:1 FREE:32") << "power-on: nothing to compare with";
+  EXPECT_EQ(m.command("MOVE X:50 Y:20 Z:10"), "OK ID:2 FREE:31");
+  m.wait_done(1);
+  EXPECT_EQ(m.command("HOME"), "OK ID:3 FREE:31");
+  EXPECT_EQ(m.next_line(), "DRIFT ID:3 X:0 Y:0 Z:0");
+  EXPECT_EQ(m.next_line(), "DONE ID:3 FREE:32");
+
+  EXPECT_EQ(m.command("MOVE X:50 Y:20"), "OK ID:4 FREE:31");
+  m.wait_done(1);
+  m.set_physical(kX, m.physical(kX) + 7);  // pushed 7 steps away from the switch
+  m.set_physical(kY, m.physical(kY) - 3);  // 3 steps lost moving away from it
+  EXPECT_EQ(m.command("HOME"), "OK ID:5 FREE:31");
+  EXPECT_EQ(m.next_line(), "DRIFT ID:5 X:-7 Y:3 Z:0");
+  EXPECT_EQ(m.next_line(), "DONE ID:5 FREE:32");
+
+  // After MOTORS OFF the position is unknown: the next HOME has nothing to compare.
+  EXPECT_EQ(m.command("MOTORS OFF"), "OK ID:6 FREE:31");
+  m.wait_done(1);
+  EXPECT_EQ(m.command("HOME"), "OK ID:7 FREE:31");
+  EXPECT_EQ(m.next_line(), "DONE ID:7 FREE:32");
+}
+
 }  // namespace
 }  // namespace fwtest
