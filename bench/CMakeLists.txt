@@ -19,13 +19,15 @@ if(TARGET penscript_vm AND TARGET penscript_link)
 endif()
 
 # The benchmarks run the virtual machine; the deviation measure is ink's (src/ink/deviation.h).
-if(TARGET penscript_vm AND TARGET penscript_link AND TARGET penscript_text AND TARGET penscript_synth)
+if(TARGET penscript_vm AND TARGET penscript_link AND TARGET penscript_text AND TARGET penscript_synth
+   AND TARGET penscript_journal)
   add_library(penscript_bench_lib vm_run.cpp pages.cpp svg_canvas.cpp shaping.cpp precision.cpp
-                                  speed.cpp backlash.cpp synth_bench.cpp shaping_bench.cpp)
+                                  speed.cpp backlash.cpp synth_bench.cpp shaping_bench.cpp
+                                  long_run.cpp)
   target_include_directories(penscript_bench_lib PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
   target_link_libraries(penscript_bench_lib
     PUBLIC penscript_ink penscript_vm penscript_link penscript_text penscript_synth
-           penscript_machine penscript_bench_faults nlohmann_json::nlohmann_json
+           penscript_machine penscript_bench_faults penscript_journal nlohmann_json::nlohmann_json
     PRIVATE penscript_warnings)
   # A drawing's precision (the test card, issue 12): the same measurement on an SVG or G-code file.
   if(TARGET penscript_plot)
@@ -33,6 +35,9 @@ if(TARGET penscript_vm AND TARGET penscript_link AND TARGET penscript_text AND T
     target_link_libraries(penscript_bench_lib PUBLIC penscript_plot)
     target_compile_definitions(penscript_bench_lib PUBLIC PENSCRIPT_BENCH_HAS_PLOT=1)
   endif()
+  # The long run without the whole penscript binary: long_bench [PAGES] prints its JSON.
+  add_executable(long_bench long_main.cpp)
+  target_link_libraries(long_bench PRIVATE penscript_bench_lib penscript_warnings)
 endif()
 
 if(BUILD_TESTING)

@@ -1,5 +1,5 @@
-// penscript bench precision|speed|synth|backlash|shaping|faults: the paper's measurements on the
-// virtual machine (simulated time), each against its baseline in the same run; faults is issue
+// penscript bench precision|speed|synth|backlash|shaping|faults|long: the paper's measurements on
+// the virtual machine (simulated time), each against its baseline in the same run; faults is issue
 // 10's: one job streamed under each injected fault, compared stroke by stroke with the clean run.
 // Results as JSON (with --json: one object on the last line) and SVG plots in --out.
 #include <sys/stat.h>
@@ -12,6 +12,7 @@
 #include "bench/backlash.h"
 #include "bench/drawing_precision.h"
 #include "bench/faults.h"
+#include "bench/long_run.h"
 #include "bench/precision.h"
 #include "bench/shaping_bench.h"
 #include "bench/speed.h"
@@ -32,6 +33,7 @@ struct BenchArgs {
   uint64_t seed = 1;
   double size = 2.5;
   double pen_up_z = -1;  // < 0: the profile's pen.up_z_mm
+  int pages = 20;        // long: pages of the document
 };
 
 void make_dir(const std::string& dir) {
@@ -96,17 +98,30 @@ void print_summary(const std::string& which, const nlohmann::json& j) {
     for (const auto& r : j["byte_faults"]) {
       std::printf(
           "%-8s %.3f: %zu/%zu jobs done, %7zu moves, %5zu resends, %4zu resyncs, "
-          "%4zu damaged replies, strokes %zu / %zu / %zu\n",
+          "%4zu damaged replies, strokes %zu / %zu / %zu, %zu traces differing\n",
           r["fault"].get<std::string>().c_str(), r["rate"].get<double>(),
           r["completed"].get<size_t>(), r["jobs"].get<size_t>(), r["moves_done"].get<size_t>(),
           r["resends"].get<size_t>(), r["resyncs"].get<size_t>(),
           r["garbled_replies"].get<size_t>(), r["strokes_lost"].get<size_t>(),
-          r["strokes_doubled"].get<size_t>(), r["strokes_extra"].get<size_t>());
+          r["strokes_doubled"].get<size_t>(), r["strokes_extra"].get<size_t>(),
+          r["traces_differing"].get<size_t>());
     }
     for (const auto& e : j["events"]) {
       std::printf("%s: %s, %s\n", e["spec"].get<std::string>().c_str(),
                   e["outcome"].get<std::string>().c_str(), e["message"].get<std::string>().c_str());
     }
+    for (const auto& e : j["skips"]) {
+      std::printf("%s: %s, home check: %s\n", e["spec"].get<std::string>().c_str(),
+                  e["outcome"].get<std::string>().c_str(), e["check"].get<std::string>().c_str());
+    }
+  } else if (which == "long") {
+    std::printf(
+        "%d pages, %zu moves, %.0f s of machine time in %.0f s; resident memory %ld KiB after "
+        "page 1, %ld KiB after page %d (growth %+ld KiB, range %ld KiB); %zu underruns\n",
+        j["page_count"].get<int>(), j["moves"].get<size_t>(), num("machine_s"), num("wall_s"),
+        j["rss_first_page_kib"].get<long>(), j["rss_last_page_kib"].get<long>(),
+        j["page_count"].get<int>(), j["rss_growth_first_to_last_kib"].get<long>(),
+        j["rss_range_kib"].get<long>(), j["underruns"].get<size_t>());
   } else if (which == "shaping") {
     for (const auto& v : j["variants"]) {
       std::printf(
@@ -183,6 +198,19 @@ int run_bench(const BenchArgs& a) {
     o.synth = so;
     o.tiny = a.tiny;
     j = bench::run_shaping(profile, o);
+  } else if (a.which == "long") {
+    bench::LongRunOptions o;
+    o.pages = a.pages;
+    o.engine = a.engine;
+    o.synth = so;
+    o.journal_path = a.out_dir + "/bench-long-journal.db";
+    for (const char* suffix : {"", "-wal", "-shm"}) std::remove((o.journal_path + suffix).c_str());
+    o.on_page = [](const nlohmann::json& p) {
+      std::fprintf(stderr, "page %d: %zu moves, %.0f s machine, %.1f s wall, %zu KiB resident\n",
+                   p["page"].get<int>(), p["moves"].get<size_t>(), p["machine_s"].get<double>(),
+                   p["wall_s"].get<double>(), p["rss_kib"].get<size_t>());
+    };
+    j = bench::run_long(profile, o);
   } else if (a.which == "faults") {
     bench::FaultsBenchOptions o;
     o.seeds = a.repeats;
@@ -194,7 +222,7 @@ int run_bench(const BenchArgs& a) {
     j = bench::run_faults_bench(profile, o);
   } else {
     throw std::invalid_argument("unknown benchmark '" + a.which +
-                                "': precision, speed, synth, backlash, shaping or faults");
+                                "': precision, speed, synth, backlash, shaping, faults or long");
   }
   j["profile"] = profile.name;
   const std::string path =
@@ -215,9 +243,11 @@ const app::CommandRegistration kBench{app::Command{
     "machine",
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<BenchArgs>();
-      sub.add_option("which", a->which, "precision, speed, synth, backlash, shaping or faults")
+      sub.add_option("which", a->which,
+                     "precision, speed, synth, backlash, shaping, faults or long")
           ->required()
-          ->check(CLI::IsMember({"precision", "speed", "synth", "backlash", "shaping", "faults"}));
+          ->check(CLI::IsMember(
+              {"precision", "speed", "synth", "backlash", "shaping", "faults", "long"}));
       sub.add_flag("--json", a->json, "print the results as one JSON object on the last line");
       sub.add_option("--profile", a->profile_file,
                      "machine profile JSON (default: profiles/default.json)");
@@ -249,6 +279,9 @@ const app::CommandRegistration kBench{app::Command{
       sub.add_option("--pen-up-z", a->pen_up_z,
                      "pen-up Z in mm instead of the profile's pen.up_z_mm (a lower pen lift)")
           ->check(CLI::Range(0.0, 100.0));
+      sub.add_option("--pages", a->pages, "long: pages of the document streamed")
+          ->capture_default_str()
+          ->check(CLI::Range(1, 1000));
       sub.add_flag("--tiny", a->tiny, "one short line instead of a page (a quick check)");
       return [a] { return run_bench(*a); };
     }}};

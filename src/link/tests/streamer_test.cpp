@@ -36,6 +36,22 @@ link::StreamOptions options() {
   return o;
 }
 
+// A long job keeps only the lines the firmware may still ask for: a few more than its queue holds,
+// however many moves the job has (the 20-page run's memory stays flat: penscript bench long).
+TEST(Streamer, TheLineLogStaysBoundedByTheQueueOnALongJob) {
+  FakeFirmware fw;
+  fw.capacity = 8;
+  fw.move_s = 0.001;
+  const machine::Job job = sample_job(100, 40);  // 4,300 moves
+  link::Streamer streamer(fw, options());
+  streamer.connect();
+  const StreamResult r = streamer.run(job, nullptr);
+  ASSERT_EQ(r.outcome, StreamResult::Outcome::kDone) << r.message;
+  EXPECT_EQ(r.progress.done, job.moves.size());
+  EXPECT_GE(r.max_lines_kept, 8u);
+  EXPECT_LE(r.max_lines_kept, 8u + 2u);
+}
+
 TEST(Streamer, StreamsEveryMoveInOrderNeverOverfillingTheQueue) {
   FakeFirmware fw;
   fw.capacity = 8;
