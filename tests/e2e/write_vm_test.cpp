@@ -1,6 +1,7 @@
 // End to end: `penscript write --vm` on a paragraph, through the real serial path (the VM on a
 // pseudo-terminal), and the VM's drawn trace compared with the intended ink stroke by stroke.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -103,8 +104,33 @@ TEST(WriteE2E, ParagraphOnTheVirtualMachineIsDrawnAsIntended) {
   ASSERT_TRUE(std::regex_search(log, planned, std::regex(R"((\d+) moves, [0-9.]+ mm pen-down)")))
       << log;
   EXPECT_EQ(planned[1].str(), m[2].str());
+  // The job ends with the home check, and nothing was lost on a machine without faults.
+  EXPECT_NE(log.find("home check: no steps lost (X 0, Y 0, Z 0)"), std::string::npos) << log;
   std::cout << "strokes " << intended.strokes.size() << ", moves " << m[2] << ", job time " << m[3]
             << " (machine), worst stroke distance " << worst << " mm, tolerance " << tol << " mm\n";
+  fs::remove_all(dir);
+}
+
+// A motor that skips steps on the virtual machine: the job is written, and the home check after
+// it names the axes that lost steps and exits with 4.
+TEST(WriteE2E, AMotorSkippingStepsIsReportedByTheHomeCheck) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("penscript-write-skip-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string cmd = std::string(PENSCRIPT_BIN) + " write --vm --vm-speed 1000 --journal " +
+                          (dir / "journal.db").string() +
+                          " --vm-faults skip=0.001,seed=1 --margin 40 'minimum' > " +
+                          (dir / "log.txt").string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  const std::string log = slurp(dir / "log.txt");
+  ASSERT_TRUE(WIFEXITED(rc)) << log;
+  EXPECT_EQ(WEXITSTATUS(rc), 4) << log;
+  EXPECT_TRUE(std::regex_search(log, std::regex(R"(home check: .*[XYZ] lost \d+ steps)"))) << log;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      log, m, std::regex(R"((\d+) of (\d+) moves done in ([0-9:]+) \(machine time\))")))
+      << log;
+  EXPECT_EQ(m[1].str(), m[2].str()) << "the job itself was written to the end";
   fs::remove_all(dir);
 }
 
