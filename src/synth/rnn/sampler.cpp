@@ -221,10 +221,10 @@ struct Sampler::Impl {
       step(l, &passed, &focus);
       const auto n = draw(l.y, sampling_bias, options.temperature, rng, pi);
       for (int d = 0; d < 3; ++d) l.s(d) = n[size_t(d)];
+      on_focus = focus == last_focus ? on_focus + 1 : 0;
+      last_focus = focus;
       in_text = in_text || focus >= text_start || passed;
       if (!in_text) {
-        on_focus = focus == last_focus ? on_focus + 1 : 0;
-        last_focus = focus;
         if (++leftover < cap && on_focus <= options.max_points_on_one_char) continue;
         out.runaway = true;  // the attention never left the priming line
         out.offsets.push_back({0, 0, 1});
@@ -234,8 +234,6 @@ struct Sampler::Impl {
       const float dy = n[1] * info.norm.std[1] + info.norm.mean[1];
       const bool pen_down = !out.offsets.empty() && out.offsets.back()[2] < 0.5f;
       out.offsets.push_back({dx, dy, n[2]});
-      on_focus = focus == last_focus ? on_focus + 1 : 0;
-      last_focus = focus;
       const bool wild = pen_down && std::hypot(dx, dy) > 4.0f;  // a scribble, not a letter
       if (passed) {
         out.offsets.back()[2] = 1;
