@@ -5,9 +5,8 @@ if(TARGET penscript_rnn)
   target_include_directories(style_measure PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(style_measure PUBLIC penscript_ink PRIVATE penscript_warnings)
   add_executable(style_bench style_bench.cpp)
-  target_include_directories(style_bench PRIVATE ${PROJECT_SOURCE_DIR}/bench/legibility)
-  target_link_libraries(style_bench PRIVATE style_measure penscript_rnn penscript_corpus
-                                            penscript_warnings)
+  target_link_libraries(style_bench PRIVATE style_measure penscript_legibility penscript_rnn
+                                            penscript_corpus penscript_warnings)
   if(BUILD_TESTING)
     penscript_test(style_measure_tests SOURCES tests/style_measure_test.cpp LIBS style_measure)
   endif()

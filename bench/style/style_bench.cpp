@@ -8,19 +8,16 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
-#include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
 
-#include "cer.h"
 #include "ink/ink_json.h"
 #include "ink/ink_svg.h"
+#include "ocr.h"
 #include "sentences.h"
 #include "style_measure.h"
 #include "synth/corpus/corpus.h"
@@ -34,55 +31,14 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kXh = 2.5;  // the corpus's x-height, and the one the lines are generated at
 
-std::string run(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return out;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  pclose(p);
-  return out;
-}
-
-// bench/legibility's fixed rendering: black 2 px lines, 40 px per three x-heights.
-std::string render_svg(const ink::Ink& ink) {
-  const double s = legibility::kLinePx / (legibility::kLineInXh * kXh);
-  const ink::Box b = ink::bounds(ink);
-  const double margin = 20;
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(2);
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << b.width() * s + 2 * margin
-    << "\" height=\"" << b.height() * s + 2 * margin << "\">"
-    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>"
-    << "<g fill=\"none\" stroke=\"black\" stroke-width=\"" << legibility::kStrokePx
-    << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">";
-  for (const auto& st : ink.strokes) {
-    o << "<polyline points=\"";
-    for (const auto& p : st)
-      o << (p.x - b.min_x) * s + margin << "," << (p.y - b.min_y) * s + margin << " ";
-    if (st.size() == 1)
-      o << (st[0].x - b.min_x) * s + margin + 0.5 << "," << (st[0].y - b.min_y) * s + margin;
-    o << "\"/>";
-  }
-  o << "</g></svg>";
-  return o.str();
-}
-
-// Edits and reference characters of Tesseract's reading of `lines`.
+// Edits and reference characters of Tesseract's reading of `lines`, through the one legibility
+// pipeline every CER figure uses (bench/legibility/ocr.h).
 std::pair<size_t, size_t> cer_counts(const std::vector<ink::Ink>& lines, const std::string& dir,
                                      const std::string& tag) {
-  size_t edits = 0, chars = 0;
-  for (size_t i = 0; i < lines.size(); ++i) {
-    const std::string base = dir + "/" + tag + "-" + std::to_string(i);
-    std::ofstream(base + ".svg") << render_svg(lines[i]);
-    run("rsvg-convert -b white -o '" + base + ".png' '" + base + ".svg' 2>/dev/null");
-    const std::string read = run("tesseract '" + base + ".png' stdout --psm 13 2>/dev/null");
-    const std::string ref = cer::normalize_whitespace(lines[i].text);
-    edits += cer::levenshtein(ref, cer::normalize_whitespace(read));
-    chars += ref.size();
-  }
-  return {edits, chars};
+  legibility::CerTally tally;
+  for (size_t i = 0; i < lines.size(); ++i)
+    tally.add(lines[i].text, legibility::ocr(lines[i], kXh, dir, tag + "-" + std::to_string(i)));
+  return {tally.edits, tally.chars};
 }
 
 std::vector<size_t> parse_list(const std::string& s) {
