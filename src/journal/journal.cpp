@@ -11,45 +11,16 @@
 #include <fstream>
 
 #include "machine/job_json.h"
+#include "sqlite/statement.h"
 
 namespace journal {
 
 namespace {
 
-// A prepared statement that finalizes itself, so an early return or a throw never leaks it.
-class Statement {
+// sqlite::Statement with this file's error and prefix.
+class Statement : public sqlite::Statement<JournalError> {
  public:
-  Statement(sqlite3* db, const char* sql) : db_(db) {
-    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) {
-      throw JournalError(std::string("journal: ") + sqlite3_errmsg(db));
-    }
-  }
-  ~Statement() { sqlite3_finalize(stmt_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-  Statement& bind(int i, const std::string& s) {
-    sqlite3_bind_text(stmt_, i, s.data(), static_cast<int>(s.size()), SQLITE_TRANSIENT);
-    return *this;
-  }
-  Statement& bind(int i, int64_t v) {
-    sqlite3_bind_int64(stmt_, i, v);
-    return *this;
-  }
-  bool step() {
-    const int rc = sqlite3_step(stmt_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc == SQLITE_DONE) return false;
-    throw JournalError(std::string("journal: ") + sqlite3_errmsg(db_));
-  }
-  std::string text(int col) {
-    const unsigned char* t = sqlite3_column_text(stmt_, col);
-    return t ? reinterpret_cast<const char*>(t) : "";
-  }
-  int64_t integer(int col) { return sqlite3_column_int64(stmt_, col); }
-
- private:
-  sqlite3* db_;
-  sqlite3_stmt* stmt_ = nullptr;
+  Statement(sqlite3* db, const char* sql) : sqlite::Statement<JournalError>(db, sql, "journal: ") {}
 };
 
 // A process is ours to wait for only while it is alive and still a penscript (a pid may be reused).
