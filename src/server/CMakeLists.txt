@@ -41,44 +41,28 @@ if(BUILD_TESTING)
   endif()
 endif()
 
-# The browser test: headless Debian Chromium (playwright-core) drives `penscript serve` on the VM.
-# It skips itself when chromium is missing.
+# The browser tests: headless Debian Chromium (playwright-core) drives `penscript serve` on the VM.
+# Each skips itself when chromium is missing.
 find_program(PENSCRIPT_NODE node)
-if(BUILD_TESTING AND PENSCRIPT_NODE AND TARGET penscript_server
-   AND EXISTS ${PROJECT_SOURCE_DIR}/tests/browser/ui.test.mjs)
-  add_test(NAME browser_ui COMMAND ${PENSCRIPT_NODE} --test
-                                   ${PROJECT_SOURCE_DIR}/tests/browser/ui.test.mjs
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(browser_ui PROPERTIES TIMEOUT 300 ENVIRONMENT
-                       "PENSCRIPT_BIN=${PROJECT_BINARY_DIR}/penscript;PENSCRIPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-endif()
-if(BUILD_TESTING AND PENSCRIPT_NODE AND TARGET penscript_server
-   AND EXISTS ${PROJECT_SOURCE_DIR}/tests/browser/drawings.test.mjs)
-  add_test(NAME browser_drawings COMMAND ${PENSCRIPT_NODE} --test
-                                         ${PROJECT_SOURCE_DIR}/tests/browser/drawings.test.mjs
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(browser_drawings PROPERTIES TIMEOUT 300 ENVIRONMENT
-                       "PENSCRIPT_BIN=${PROJECT_BINARY_DIR}/penscript;PENSCRIPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-endif()
+function(penscript_browser_test name file timeout)
+  if(BUILD_TESTING AND PENSCRIPT_NODE AND TARGET penscript_server
+     AND EXISTS ${PROJECT_SOURCE_DIR}/tests/browser/${file})
+    add_test(NAME ${name} COMMAND ${PENSCRIPT_NODE} --test ${PROJECT_SOURCE_DIR}/tests/browser/${file}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} ENVIRONMENT
+                         "PENSCRIPT_BIN=${PROJECT_BINARY_DIR}/penscript;PENSCRIPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endif()
+endfunction()
+penscript_browser_test(browser_ui ui.test.mjs 300)
+penscript_browser_test(browser_drawings drawings.test.mjs 300)
 
-# The Styles page: its prompt lines cover every character (node only), and capture in the browser.
+# The Styles page: its prompt lines cover every character (node only), capture in the browser, and
+# post-training from it (needs the network).
 if(BUILD_TESTING AND PENSCRIPT_NODE)
   add_test(NAME web_prompts COMMAND ${PENSCRIPT_NODE} --test
                                     ${PROJECT_SOURCE_DIR}/tests/browser/prompts.test.mjs)
 endif()
-if(BUILD_TESTING AND PENSCRIPT_NODE AND TARGET penscript_server
-   AND EXISTS ${PROJECT_SOURCE_DIR}/tests/browser/capture.test.mjs)
-  add_test(NAME browser_capture COMMAND ${PENSCRIPT_NODE} --test
-                                        ${PROJECT_SOURCE_DIR}/tests/browser/capture.test.mjs
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(browser_capture PROPERTIES TIMEOUT 300 ENVIRONMENT
-                       "PENSCRIPT_BIN=${PROJECT_BINARY_DIR}/penscript;PENSCRIPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-endif()
-if(BUILD_TESTING AND PENSCRIPT_NODE AND TARGET penscript_server AND TARGET penscript_rnn
-   AND EXISTS ${PROJECT_SOURCE_DIR}/tests/browser/adapt.test.mjs)
-  add_test(NAME browser_adapt COMMAND ${PENSCRIPT_NODE} --test
-                                      ${PROJECT_SOURCE_DIR}/tests/browser/adapt.test.mjs
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(browser_adapt PROPERTIES TIMEOUT 600 ENVIRONMENT
-                       "PENSCRIPT_BIN=${PROJECT_BINARY_DIR}/penscript;PENSCRIPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+penscript_browser_test(browser_capture capture.test.mjs 300)
+if(TARGET penscript_rnn)
+  penscript_browser_test(browser_adapt adapt.test.mjs 600)
 endif()
