@@ -6,15 +6,13 @@
 // test takes seconds and the shipped model is never trained.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawn, spawnSync } from 'node:child_process';
+import { spawnSync } from 'node:child_process';
 import { mkdtempSync, mkdirSync, existsSync, readFileSync, writeFileSync, symlinkSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { chromium } from 'playwright-core';
+import { penscript, chromiumPath, startServer, launchBrowser, writeOnCanvas } from './harness.mjs';
 
-const penscript = process.env.PENSCRIPT_BIN;
 const repo = process.env.PENSCRIPT_SOURCE_DIR;
-const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
 
 // A corpus line of `text` (docs/corpus.md): a small zig-zag per letter, a pen lift per word.
 function record(text) {
@@ -54,41 +52,6 @@ function tinyDataDir() {
   return dir;
 }
 
-function startServer(data) {
-  const child = spawn(penscript, ['serve', '--http-port', '0', '--vm-speed', '400', '--db', path.join(data, 'ui.db')],
-                      { stdio: ['ignore', 'pipe', 'pipe'],
-                        env: { ...process.env, PENSCRIPT_DATA: data, ASAN_OPTIONS: 'detect_leaks=0' } });
-  let stderr = '';
-  child.stderr.on('data', (d) => { stderr += d; });
-  return new Promise((resolve, reject) => {
-    let out = '';
-    const timer = setTimeout(() => reject(new Error('serve did not start: ' + stderr)), 30000);
-    child.stdout.on('data', (d) => {
-      out += d;
-      const m = out.match(/http:\/\/[^\s]+:(\d+)\//);
-      if (m) { clearTimeout(timer); resolve({ child, url: `http://127.0.0.1:${m[1]}/` }); }
-    });
-    child.on('exit', (code) => reject(new Error(`serve exited ${code}: ${stderr}`)));
-  });
-}
-
-// Writes `words` wavy strokes across the canvas with the mouse, as tests/browser/capture.test.mjs.
-async function writeOnCanvas(page, words) {
-  const box = await page.locator('#cap-canvas').boundingBox();
-  const y0 = box.y + box.height * 0.55;
-  const wordWidth = (box.width - 40) / words;
-  for (let w = 0; w < words; ++w) {
-    const x0 = box.x + 20 + w * wordWidth;
-    await page.mouse.move(x0, y0);
-    await page.mouse.down();
-    for (let i = 1; i <= 60; ++i) {
-      const a = i / 60;
-      await page.mouse.move(x0 + a * (wordWidth - 12), y0 - 30 * Math.abs(Math.sin(a * Math.PI * 4)));
-    }
-    await page.mouse.up();
-  }
-}
-
 async function saveLine(page) {
   await writeOnCanvas(page, 9);
   await page.click('#cap-save');
@@ -106,12 +69,8 @@ test('post-train a style from the Styles page', { timeout: 560000 }, async (t) =
     t.skip('this penscript has no network (built without libtorch)');
     return;
   }
-  const { child, url } = await startServer(data);
-  const browser = await chromium.launch({
-    executablePath: chromiumPath,
-    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-           '--disable-component-update', '--disable-sync'],
-  });
+  const { child, url } = await startServer({ dir: data, env: { PENSCRIPT_DATA: data, ASAN_OPTIONS: 'detect_leaks=0' } });
+  const browser = await launchBrowser();
   try {
     const page = await (await browser.newContext({ viewport: { width: 1280, height: 860 } })).newPage();
     const errors = [];

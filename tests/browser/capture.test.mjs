@@ -4,55 +4,9 @@
 // stored line appears on the Write page as a style to prime the network from.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
-import { mkdtempSync, existsSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import path from 'node:path';
-import { chromium } from 'playwright-core';
+import { existsSync } from 'node:fs';
+import { penscript, chromiumPath, startServer, launchBrowser, writeOnCanvas } from './harness.mjs';
 
-const penscript = process.env.PENSCRIPT_BIN;
-const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
-
-function startServer() {
-  const dir = mkdtempSync(path.join(tmpdir(), 'penscript-capture-'));
-  const child = spawn(penscript, ['serve', '--http-port', '0', '--vm-speed', '400', '--db', path.join(dir, 'ui.db')],
-                      { stdio: ['ignore', 'pipe', 'pipe'] });
-  let stderr = '';
-  child.stderr.on('data', (d) => { stderr += d; });
-  return new Promise((resolve, reject) => {
-    let out = '';
-    // Under `nice -n 15` on a loaded machine the sanitizer build can take a minute to start; on
-    // giving up, end the server too, or node waits for it until ctest's timeout.
-    const timer = setTimeout(() => {
-      child.kill('SIGTERM');
-      reject(new Error('serve did not start in 150 s: ' + stderr));
-    }, 150000);
-    child.stdout.on('data', (d) => {
-      out += d;
-      const m = out.match(/http:\/\/[^\s]+:(\d+)\//);
-      if (m) { clearTimeout(timer); resolve({ child, url: `http://127.0.0.1:${m[1]}/` }); }
-    });
-    child.on('exit', (code) => reject(new Error(`serve exited ${code}: ${stderr}`)));
-  });
-}
-
-// Writes `words` wavy strokes across the canvas with the mouse (pointer events), a pen lift
-// between words; each stroke is 60 pointer moves.
-async function writeOnCanvas(page, words) {
-  const box = await page.locator('#cap-canvas').boundingBox();
-  const y0 = box.y + box.height * 0.55;
-  const wordWidth = (box.width - 40) / words;
-  for (let w = 0; w < words; ++w) {
-    const x0 = box.x + 20 + w * wordWidth;
-    await page.mouse.move(x0, y0);
-    await page.mouse.down();
-    for (let i = 1; i <= 60; ++i) {
-      const a = i / 60;
-      await page.mouse.move(x0 + a * (wordWidth - 12), y0 - 30 * Math.abs(Math.sin(a * Math.PI * 4)));
-    }
-    await page.mouse.up();
-  }
-}
 
 const sampleCount = (page) => page.locator('#cap-samples li[data-id]').count();
 
@@ -61,12 +15,8 @@ test('capture a line of handwriting in the browser', { timeout: 240000 }, async 
     t.skip('needs PENSCRIPT_BIN and Debian chromium');
     return;
   }
-  const { child, url } = await startServer();
-  const browser = await chromium.launch({
-    executablePath: chromiumPath,
-    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-           '--disable-component-update', '--disable-sync'],
-  });
+  const { child, url } = await startServer({ prefix: 'penscript-capture-' });
+  const browser = await launchBrowser();
   try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 860 } });
     const page = await context.newPage();

@@ -3,50 +3,19 @@
 // progress reach 100 %, and saves a screenshot (docs/images/web-ui.png when UPDATE_SCREENSHOT=1).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
-import { mkdtempSync, existsSync, copyFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { existsSync, copyFileSync } from 'node:fs';
 import path from 'node:path';
-import { chromium } from 'playwright-core';
+import { penscript, chromiumPath, startServer, launchBrowser } from './harness.mjs';
 
-const penscript = process.env.PENSCRIPT_BIN;
 const repo = process.env.PENSCRIPT_SOURCE_DIR;
-const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
-
-function startServer() {
-  const dir = mkdtempSync(path.join(tmpdir(), 'penscript-ui-'));
-  const child = spawn(penscript, ['serve', '--http-port', '0', '--vm-speed', '400', '--db', path.join(dir, 'ui.db')],
-                      { stdio: ['ignore', 'pipe', 'pipe'] });
-  let stderr = '';
-  child.stderr.on('data', (d) => { stderr += d; });
-  return new Promise((resolve, reject) => {
-    let out = '';
-    // Under `nice -n 15` on a loaded machine the sanitizer build can take a minute to start; on
-    // giving up, end the server too, or node waits for it until ctest's timeout.
-    const timer = setTimeout(() => {
-      child.kill('SIGTERM');
-      reject(new Error('serve did not start in 150 s: ' + stderr));
-    }, 150000);
-    child.stdout.on('data', (d) => {
-      out += d;
-      const m = out.match(/http:\/\/[^\s]+:(\d+)\//);
-      if (m) { clearTimeout(timer); resolve({ child, url: `http://127.0.0.1:${m[1]}/`, dir }); }
-    });
-    child.on('exit', (code) => reject(new Error(`serve exited ${code}: ${stderr}`)));
-  });
-}
 
 test('write on the virtual machine from the browser', { timeout: 240000 }, async (t) => {
   if (!penscript || !existsSync(chromiumPath)) {
     t.skip('needs PENSCRIPT_BIN and Debian chromium');
     return;
   }
-  const { child, url, dir } = await startServer();
-  const browser = await chromium.launch({
-    executablePath: chromiumPath,
-    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-           '--disable-component-update', '--disable-sync'],
-  });
+  const { child, url, dir } = await startServer({ prefix: 'penscript-ui-' });
+  const browser = await launchBrowser();
   try {
     const page = await browser.newPage({ viewport: { width: 1280, height: 860 } });
     const errors = [];

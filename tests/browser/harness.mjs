@@ -1,0 +1,65 @@
+// What every browser test shares: the penscript binary and Chromium they need, `penscript serve`
+// started on a free port with its own database, the headless browser, and handwriting drawn on
+// the Styles page's canvas with the mouse (pointer events).
+import { spawn } from 'node:child_process';
+import { mkdtempSync, existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { chromium } from 'playwright-core';
+
+export const penscript = process.env.PENSCRIPT_BIN;
+export const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
+
+// Whether this machine can run the browser tests (they skip themselves otherwise).
+export const canRun = () => Boolean(penscript) && existsSync(chromiumPath);
+
+// Starts `penscript serve` with its database in `dir` (default: a new temporary folder named
+// after `prefix`) and `env` added to the environment; resolves { child, url, dir }.
+export function startServer({ prefix = 'penscript-ui-', dir, env } = {}) {
+  const where = dir || mkdtempSync(path.join(tmpdir(), prefix));
+  const child = spawn(penscript, ['serve', '--http-port', '0', '--vm-speed', '400', '--db', path.join(where, 'ui.db')],
+                      { stdio: ['ignore', 'pipe', 'pipe'], env: env ? { ...process.env, ...env } : process.env });
+  let stderr = '';
+  child.stderr.on('data', (d) => { stderr += d; });
+  return new Promise((resolve, reject) => {
+    let out = '';
+    // Under `nice -n 15` on a loaded machine the sanitizer build can take a minute to start; on
+    // giving up, end the server too, or node waits for it until ctest's timeout.
+    const timer = setTimeout(() => {
+      child.kill('SIGTERM');
+      reject(new Error('serve did not start in 150 s: ' + stderr));
+    }, 150000);
+    child.stdout.on('data', (d) => {
+      out += d;
+      const m = out.match(/http:\/\/[^\s]+:(\d+)\//);
+      if (m) { clearTimeout(timer); resolve({ child, url: `http://127.0.0.1:${m[1]}/`, dir: where }); }
+    });
+    child.on('exit', (code) => reject(new Error(`serve exited ${code}: ${stderr}`)));
+  });
+}
+
+export function launchBrowser() {
+  return chromium.launch({
+    executablePath: chromiumPath,
+    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+           '--disable-component-update', '--disable-sync'],
+  });
+}
+
+// Writes `words` wavy strokes across the Styles page's canvas with the mouse, a pen lift between
+// words; each stroke is 60 pointer moves.
+export async function writeOnCanvas(page, words) {
+  const box = await page.locator('#cap-canvas').boundingBox();
+  const y0 = box.y + box.height * 0.55;
+  const wordWidth = (box.width - 40) / words;
+  for (let w = 0; w < words; ++w) {
+    const x0 = box.x + 20 + w * wordWidth;
+    await page.mouse.move(x0, y0);
+    await page.mouse.down();
+    for (let i = 1; i <= 60; ++i) {
+      const a = i / 60;
+      await page.mouse.move(x0 + a * (wordWidth - 12), y0 - 30 * Math.abs(Math.sin(a * Math.PI * 4)));
+    }
+    await page.mouse.up();
+  }
+}
