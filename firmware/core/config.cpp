@@ -15,6 +15,7 @@ AxisConfig shipped_axis(float travel_mm) {
   a.home_rate = 600;
   a.home_backoff = 200;
   a.backlash = 0;  // the host turns compensation on from the profile's backlash_mm
+  a.jerk = 300;    // half the 28BYJ-48's pull-in rate
   return a;
 }
 
@@ -26,6 +27,7 @@ Config default_config() {
   c.axis[kY] = shipped_axis(220.0f);
   c.axis[kZ] = shipped_axis(20.0f);
   c.planner = PlannerMode::kLookAhead;
+  c.junction = JunctionRule::kJerk;
   c.junction_deviation = 0.01f * kStepsPerMm;
   c.coil_idle_off_ms = 2000;
   return c;
@@ -42,6 +44,7 @@ Config protocol_test_config() {
     c.axis[a].backlash = 0;
   }
   c.planner = PlannerMode::kLookAhead;
+  c.junction = JunctionRule::kDeviation;  // what the shared cases were written for
   c.junction_deviation = 4.0f;
   c.coil_idle_off_ms = 50;
   return c;

@@ -18,6 +18,10 @@ struct AxisConfig {
   uint32_t home_rate = 600;    // steps per second while seeking the switch
   int32_t home_backoff = 200;  // steps moved away from the switch after it closes
   int32_t backlash = 0;        // steps taken up on every direction reversal (0 = off)
+  // The largest instantaneous change of this axis's rate at a junction (steps per second), for
+  // the jerk junction rule: a stepper follows a jump well under its pull-in rate without losing
+  // steps (a 28BYJ-48 pulls in above 600 Hz).
+  uint32_t jerk = 300;
 };
 
 enum class PlannerMode : uint8_t {
@@ -25,9 +29,17 @@ enum class PlannerMode : uint8_t {
   kLookAhead,  // GRBL-style: junction speeds from the junction-deviation rule, planned ahead
 };
 
+// How the look-ahead planner limits the speed through a junction of two moves.
+enum class JunctionRule : uint8_t {
+  kDeviation,  // GRBL's junction deviation (a virtual arc of deviation junction_deviation)
+  kJerk,       // Marlin's classic jerk: no axis's rate jumps by more than its AxisConfig::jerk
+  kBoth,       // the lower of the two
+};
+
 struct Config {
   AxisConfig axis[kAxisCount];
   PlannerMode planner = PlannerMode::kLookAhead;
+  JunctionRule junction = JunctionRule::kDeviation;
   float junction_deviation = 4.0f;   // steps; GRBL's delta, 0.01 mm is ~3.4 steps at 12 mm lead
   uint32_t coil_idle_off_ms = 2000;  // coils off after this long at rest (0 = never switch off)
 };

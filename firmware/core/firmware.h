@@ -52,6 +52,7 @@ class Firmware {
   int32_t position(int axis) const;
   bool homed() const { return shared_.homed.load(std::memory_order_acquire); }
   uint8_t queue_free() const { return static_cast<uint8_t>(queue_.free_slots()); }
+  const Stepper& stepper() const { return stepper_; }  // for instruments (see Stepper::block)
 
  private:
   void drain_events();

@@ -20,6 +20,14 @@ uint32_t to_u32(float v) {
   return static_cast<uint32_t>(v);
 }
 
+// Between a pen-up travel and a pure Z move the pen is clear of the paper: after a lift (Z toward
+// its switch, which is up) and before a drop (Z away from it). Z is homed first, pen up, so the
+// switch side is up on every machine this firmware drives.
+bool pen_clear_junction(const Block& prev, const Block& next) {
+  if (pure_z(prev)) return (prev.negative_mask & (1u << kZ)) != 0;  // a lift, then travel
+  return (next.negative_mask & (1u << kZ)) == 0;                    // travel, then a drop
+}
+
 }  // namespace
 
 Planner::Planner(const Config& config, BlockQueue& queue) : config_(config), queue_(queue) {}
@@ -63,19 +71,34 @@ void Planner::add_motors_off(uint32_t id) {
 float Planner::junction_v2(const Block& prev, const Block& next) const {
   if (config_.planner == PlannerMode::kStopAndGo) return 0;
   if (next.takeup_mask != 0) return 0;  // the take-up runs from rest
+  const bool jerk = config_.junction != JunctionRule::kDeviation;
+  const bool deviation = config_.junction != JunctionRule::kJerk;
   // Pen lifts and drops meet the writing at rest: the pen touches and leaves the paper with the
-  // carriage still, so a stroke gets no hook at either end.
-  if (pure_z(prev) != pure_z(next)) return 0;
-  float cos_theta = 0;  // GRBL's convention: the angle between the reversed entry and the exit
-  for (int a = 0; a < kAxisCount; ++a) cos_theta -= prev.unit[a] * next.unit[a];
+  // carriage still, so a stroke gets no hook at either end. Under the jerk rule a lift may run
+  // into the travel after it, and the travel into the drop, at the speed the jerk allows: the pen
+  // is in the air there.
+  if (pure_z(prev) != pure_z(next) && !(jerk && pen_clear_junction(prev, next))) return 0;
   float limit =
       prev.nominal_path_v2 < next.nominal_path_v2 ? prev.nominal_path_v2 : next.nominal_path_v2;
-  if (cos_theta > 0.999999f) return 0;  // a full reversal
-  if (cos_theta > -0.999999f) {
-    const float sin_half = sqrtf(0.5f * (1.0f - cos_theta));
-    const float accel = prev.accel_path < next.accel_path ? prev.accel_path : next.accel_path;
-    const float v2 = accel * config_.junction_deviation * sin_half / (1.0f - sin_half);
-    if (v2 < limit) limit = v2;
+  if (deviation) {
+    float cos_theta = 0;  // GRBL's convention: the angle between the reversed entry and the exit
+    for (int a = 0; a < kAxisCount; ++a) cos_theta -= prev.unit[a] * next.unit[a];
+    if (cos_theta > 0.999999f) return 0;  // a full reversal
+    if (cos_theta > -0.999999f) {
+      const float sin_half = sqrtf(0.5f * (1.0f - cos_theta));
+      const float accel = prev.accel_path < next.accel_path ? prev.accel_path : next.accel_path;
+      const float v2 = accel * config_.junction_deviation * sin_half / (1.0f - sin_half);
+      if (v2 < limit) limit = v2;
+    }
+  }
+  if (jerk) {
+    // At path speed v the axis's rate goes from v * prev.unit to v * next.unit in one step.
+    for (int a = 0; a < kAxisCount; ++a) {
+      const float change = fabsf(next.unit[a] - prev.unit[a]);
+      if (change < 1e-6f) continue;
+      const float v = static_cast<float>(config_.axis[a].jerk) / change;
+      if (v * v < limit) limit = v * v;
+    }
   }
   return limit;
 }

@@ -33,6 +33,12 @@ class Stepper {
   void begin();
   uint32_t service();
 
+  // Read-only views for instruments outside the step path (the virtual machine's junction meter):
+  // the block being executed (nullptr between blocks) and the longest axis's speed^2, which right
+  // after a block has finished is the speed it ended at.
+  const Block* block() const { return block_; }
+  uint32_t speed_v2() const { return v2_; }
+
  private:
   enum class Stage : uint8_t {
     kNone,

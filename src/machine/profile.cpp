@@ -29,8 +29,10 @@ fw::Config Profile::firmware_config() const {
     c.axis[a].home_rate = static_cast<uint32_t>(std::lround(p.home_rate));
     c.axis[a].home_backoff = p.home_backoff_steps;
     c.axis[a].backlash = 0;
+    c.axis[a].jerk = static_cast<uint32_t>(std::lround(p.jerk));
   }
   c.planner = firmware.planner;
+  c.junction = firmware.junction;
   c.junction_deviation =
       static_cast<float>(firmware.junction_deviation_mm * axes[0].steps_per_mm());
   c.coil_idle_off_ms = static_cast<uint32_t>(firmware.coil_idle_off_ms);
@@ -61,6 +63,17 @@ const json& object(const json& obj, const char* key, const std::string& where) {
   return obj.at(key);
 }
 
+const char* junction_rule_name(fw::JunctionRule r) {
+  switch (r) {
+    case fw::JunctionRule::kDeviation:
+      return "deviation";
+    case fw::JunctionRule::kJerk:
+      return "jerk";
+    default:
+      return "both";
+  }
+}
+
 }  // namespace
 
 Profile parse_profile(const std::string& json_text) {
@@ -88,6 +101,7 @@ Profile parse_profile(const std::string& json_text) {
     ap.home_backoff_steps =
         static_cast<int>(number(ax, "home_backoff_steps", ap.home_backoff_steps, 0, 1e6, where));
     ap.backlash_mm = number(ax, "backlash_mm", ap.backlash_mm, 0, 10, where);
+    ap.jerk = number(ax, "jerk", ap.jerk, 0, 100000, where);
     if (ap.max_steps() > 2000000000 / 2) throw ProfileError(where + ": travel in steps too large");
   }
   const json& pen = object(doc, "pen", "profile");
@@ -130,6 +144,18 @@ Profile parse_profile(const std::string& json_text) {
       throw ProfileError("profile.firmware.planner must be \"lookahead\" or \"stop-and-go\"");
     }
   }
+  if (fwj.contains("junction")) {
+    const json& rule = fwj["junction"];
+    if (rule == "deviation") {
+      p.firmware.junction = fw::JunctionRule::kDeviation;
+    } else if (rule == "jerk") {
+      p.firmware.junction = fw::JunctionRule::kJerk;
+    } else if (rule == "both") {
+      p.firmware.junction = fw::JunctionRule::kBoth;
+    } else {
+      throw ProfileError("profile.firmware.junction must be \"deviation\", \"jerk\" or \"both\"");
+    }
+  }
   p.firmware.junction_deviation_mm = number(
       fwj, "junction_deviation_mm", p.firmware.junction_deviation_mm, 0, 10, "profile.firmware");
   p.firmware.coil_idle_off_ms = static_cast<int>(
@@ -161,7 +187,8 @@ std::string profile_to_json(const Profile& p) {
                       {"accel", ap.accel},
                       {"home_rate", ap.home_rate},
                       {"home_backoff_steps", ap.home_backoff_steps},
-                      {"backlash_mm", ap.backlash_mm}};
+                      {"backlash_mm", ap.backlash_mm},
+                      {"jerk", ap.jerk}};
   }
   const ZCompensation& z = p.z_compensation;
   json doc = {{"name", p.name},
@@ -183,6 +210,7 @@ std::string profile_to_json(const Profile& p) {
                {{"queue", p.firmware.queue},
                 {"planner",
                  p.firmware.planner == fw::PlannerMode::kLookAhead ? "lookahead" : "stop-and-go"},
+                {"junction", junction_rule_name(p.firmware.junction)},
                 {"junction_deviation_mm", p.firmware.junction_deviation_mm},
                 {"coil_idle_off_ms", p.firmware.coil_idle_off_ms}}}};
   return doc.dump(2);

@@ -22,6 +22,9 @@ struct AxisProfile {
   double home_rate = 600;            // half-steps per second while homing
   int home_backoff_steps = 200;
   double backlash_mm = 0.0;
+  // The largest instantaneous change of the axis's rate at a junction (half-steps per second)
+  // under the jerk junction rule; half the 28BYJ-48's pull-in rate of about 600 Hz.
+  double jerk = 300;
 
   double steps_per_mm() const { return steps_per_rev / lead_mm; }
   int32_t max_steps() const;  // travel in whole steps
@@ -44,6 +47,7 @@ struct ZCompensation {
 struct FirmwareProfile {
   int queue = 32;
   fw::PlannerMode planner = fw::PlannerMode::kLookAhead;
+  fw::JunctionRule junction = fw::JunctionRule::kJerk;
   double junction_deviation_mm = 0.01;
   int coil_idle_off_ms = 2000;
 };

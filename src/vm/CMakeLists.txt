@@ -8,7 +8,7 @@ target_link_libraries(penscript_vm_mechanism PUBLIC penscript_ink penscript_mach
 
 if(TARGET penscript_firmware_core)
   add_library(penscript_vm sim_hal.cpp virtual_machine.cpp in_process_transport.cpp pty_server.cpp
-                           trace_files.cpp)
+                           trace_files.cpp junction_meter.cpp)
   target_link_libraries(penscript_vm PUBLIC penscript_vm_mechanism penscript_firmware_core
                                             Threads::Threads PRIVATE penscript_warnings)
 endif()

@@ -63,6 +63,7 @@ void VirtualMachine::boot() {
   firmware_.reset();  // the old firmware lets go of the HAL before the new one takes it
   firmware_ = std::make_unique<fw::Firmware>(*hal_, config);
   firmware_->begin();
+  junctions_.forget();  // a new firmware: nothing it executes follows what the old one did
   queue_capacity_ = static_cast<int>(firmware_->queue_free());
   next_service_us_ = now_us_;
   next_poll_us_ = now_us_;
@@ -145,6 +146,7 @@ void VirtualMachine::step() {
   apply_due_faults();
   if (now_us_ >= next_service_us_) {
     const uint32_t wait = firmware_->service();
+    junctions_.observe(firmware_->stepper());
     ++counts_.services;
     next_service_us_ = now_us_ + std::max<uint32_t>(wait, 1);
   }
@@ -219,6 +221,7 @@ bool VirtualMachine::run_until_idle(uint64_t max_us) {
 VmStats VirtualMachine::stats() const {
   VmStats s = counts_;
   s.mechanism = mechanism_.stats();
+  s.junctions = junctions_.stats();
   s.now_us = now_us_;
   s.bytes_in = hal_->bytes_read();
   s.bytes_out = hal_->bytes_written();

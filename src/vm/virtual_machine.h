@@ -11,6 +11,7 @@
 
 #include "faults.h"
 #include "ink/ink.h"
+#include "junction_meter.h"
 #include "machine/profile.h"
 #include "mechanism.h"
 #include "sim_hal.h"
@@ -44,6 +45,7 @@ struct VmStats {
   uint64_t bytes_in = 0, bytes_out = 0;
   uint64_t resets = 0;
   uint64_t bytes_dropped = 0, bytes_corrupted = 0, bytes_duplicated = 0;
+  JunctionStats junctions;  // since boot or the last clear_junctions()
 };
 
 class VirtualMachine {
@@ -83,6 +85,7 @@ class VirtualMachine {
 
   ink::Ink trace() const { return mechanism_.trace(); }
   void clear_trace() { mechanism_.clear_trace(); }
+  void clear_junctions() { junctions_.clear(); }
   uint64_t trace_revision() const { return mechanism_.trace_revision(); }
   VmStats stats() const;
   const Mechanism& mechanism() const { return mechanism_; }
@@ -114,6 +117,7 @@ class VirtualMachine {
   };
   std::vector<Event> events_;
   VmStats counts_;
+  JunctionMeter junctions_;
 };
 
 }  // namespace vm

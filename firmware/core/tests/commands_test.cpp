@@ -39,6 +39,8 @@ TEST(Commands, DefaultConfigIsTheShippedProfile) {
   EXPECT_EQ(c.axis[fw::kX].home_backoff, 200);
   EXPECT_EQ(c.planner, fw::PlannerMode::kLookAhead);
   EXPECT_NEAR(c.junction_deviation, 3.3965f, 1e-3f);
+  EXPECT_EQ(c.junction, fw::JunctionRule::kJerk);
+  for (const fw::AxisConfig& a : c.axis) EXPECT_EQ(a.jerk, 300u);
 }
 
 TEST(Commands, HomeMoveDoneWithIdsAndFreeSlots) {

@@ -23,6 +23,24 @@ TEST(Profile, JsonRoundTrip) {
   EXPECT_DOUBLE_EQ(q.axes[1].travel_mm, p.axes[1].travel_mm);
   EXPECT_DOUBLE_EQ(q.z_compensation.ky, p.z_compensation.ky);
   EXPECT_EQ(q.firmware.planner, p.firmware.planner);
+  EXPECT_EQ(q.firmware.junction, p.firmware.junction);
+  EXPECT_DOUBLE_EQ(q.axes[2].jerk, p.axes[2].jerk);
+}
+
+TEST(Profile, JerkJunctionRuleReachesTheFirmware) {
+  machine::Profile p = machine::default_profile();
+  EXPECT_EQ(p.firmware.junction, fw::JunctionRule::kJerk);
+  EXPECT_EQ(p.firmware_config().junction, fw::JunctionRule::kJerk);
+  EXPECT_EQ(p.firmware_config().axis[1].jerk, 300u);
+  machine::Profile q =
+      machine::parse_profile(R"({"axes":{"x":{"jerk":250}},"firmware":{"junction":"both"}})");
+  EXPECT_EQ(q.firmware_config().junction, fw::JunctionRule::kBoth);
+  EXPECT_EQ(q.firmware_config().axis[0].jerk, 250u);
+  EXPECT_EQ(machine::parse_profile(R"({"firmware":{"junction":"deviation"}})").firmware.junction,
+            fw::JunctionRule::kDeviation);
+  EXPECT_THROW(machine::parse_profile(R"({"firmware":{"junction":"fast"}})"),
+               machine::ProfileError);
+  EXPECT_THROW(machine::parse_profile(R"({"axes":{"z":{"jerk":-1}}})"), machine::ProfileError);
 }
 
 TEST(Profile, FirmwareConfigInSteps) {

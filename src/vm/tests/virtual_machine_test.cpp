@@ -87,6 +87,33 @@ TEST(VirtualMachine, DrawsASquareWithinAStepAndTheBacklash) {
   EXPECT_GT(s.mechanism.axes[0].steps_forward, 20 * p.axes[0].steps_per_mm());
 }
 
+TEST(VirtualMachine, TheJunctionMeterReadsTheRateJumpsAtCorners) {
+  vm::VmOptions o = default_options();
+  o.profile.firmware.junction = fw::JunctionRule::kJerk;
+  for (auto& a : o.profile.axes) a.jerk = 300;
+  vm::VirtualMachine machine(o);
+  vmtest::Driver host(machine);
+  host.next_line();
+  host.command("HOME");
+  ASSERT_NE(host.wait_for("DONE ID:1", 120), "");
+  machine.clear_junctions();
+  // A slant, then +X (a 27 degree turn: Y's rate jumps by the jerk), then +Y (90 degrees: X
+  // and Y both jump by the jerk).
+  for (const char* m : {"MOVE X:1000 Y:500", "MOVE X:2000 Y:500", "MOVE X:2000 Y:2000"}) {
+    ASSERT_EQ(host.command(m).rfind("OK ID:", 0), 0u) << m;
+  }
+  ASSERT_TRUE(machine.run_until_idle(120000000));
+  const vm::JunctionStats j = machine.stats().junctions;
+  EXPECT_EQ(j.junctions, 2u) << "the first move after HOME starts from rest: no junction";
+  EXPECT_EQ(j.at_rest, 0u);
+  EXPECT_NEAR(j.max_rate_jump[0], 300, 3);
+  EXPECT_NEAR(j.max_rate_jump[1], 300, 3);
+  EXPECT_LE(j.max_rate_jump[0], 300.3);
+  EXPECT_EQ(j.max_rate_jump[2], 0);
+  EXPECT_EQ(j.by_turn[static_cast<int>(vm::Turn::kGentle)], 1u);
+  EXPECT_EQ(j.by_turn[static_cast<int>(vm::Turn::kCorner)], 1u);
+}
+
 TEST(VirtualMachine, WithCompensationHomingPutsTheCarriageAtZero) {
   // The firmware knows the play: its back-off crosses it first, so the carriage itself (not only
   // the motor) ends where the firmware's 0 is, within the step at which the switch closed.
