@@ -72,9 +72,42 @@ double max_trace_speed(const ink::Ink& trace, double window_mm) {
   return best;
 }
 
-PageTiming time_page(const ink::Ink& page, const machine::Profile& profile) {
+nlohmann::json junctions_json(const vm::JunctionStats& s) {
+  json turns = json::object();
+  for (int t = 0; t < static_cast<int>(vm::Turn::kCount); ++t) {
+    const uint64_t n = s.by_turn[t];
+    turns[vm::turn_name(static_cast<vm::Turn>(t))] = {
+        {"junctions", n},
+        {"at_rest", s.rest_by_turn[t]},
+        {"mean_speed_steps_s", n > 0 ? s.speed_sum_by_turn[t] / static_cast<double>(n) : 0.0}};
+  }
+  return {{"junctions", s.junctions},
+          {"at_speed", s.junctions - s.at_rest},
+          {"at_rest", s.at_rest},
+          {"at_rest_pen_touches_or_leaves_paper", s.rest_pen},
+          {"at_rest_lift_to_travel_or_travel_to_drop", s.rest_pen_up},
+          {"at_rest_backlash_takeup", s.rest_takeup},
+          {"at_rest_other", s.rest_other},
+          {"xy_by_turn", turns},
+          {"max_rate_jump_steps_s", {s.max_rate_jump[0], s.max_rate_jump[1], s.max_rate_jump[2]}},
+          {"max_rate_jump_at_command", s.max_jump_block_id}};
+}
+
+double max_rate_jump(const vm::JunctionStats& s) {
+  return *std::max_element(s.max_rate_jump.begin(), s.max_rate_jump.end());
+}
+
+bool rate_jumps_within_jerk(const vm::JunctionStats& s, const machine::Profile& profile) {
+  for (int a = 0; a < 3; ++a) {
+    if (s.max_rate_jump[a] > profile.axes[a].jerk * 1.001) return false;
+  }
+  return true;
+}
+
+PageTiming time_page(const ink::Ink& page, const machine::Profile& profile,
+                     const VmRunOptions& options) {
   const machine::Job job = machine::Transform(profile).build_job(page);
-  const VmRun run = run_on_vm(job, profile);
+  const VmRun run = run_on_vm(job, profile, options);
   PageTiming t;
   t.time_s = run.job_time_s;
   t.lower_bound_s = lower_bound(job, profile).total_s;
@@ -85,6 +118,7 @@ PageTiming time_page(const ink::Ink& page, const machine::Profile& profile) {
   t.pen_down_mm = s.pen_down_mm;
   t.travel_mm = s.travel_mm;
   t.min_travel_clearance_mm = run.min_travel_clearance_mm;
+  t.junctions = run.junctions;
   t.trace = run.trace;
   return t;
 }
@@ -109,8 +143,10 @@ json run_speed(const machine::Profile& profile, const SpeedOptions& options) {
   const std::string& text = options.tiny ? tiny_text() : page_text();
   ink::Ink page = write_a5_page(*engine, text, options.synth);
   page = apply_shaping(page, options.shaping, {}, line_pitch_mm(options.synth));
-  const PageTiming look = time_page(page, with_planner(profile, fw::PlannerMode::kLookAhead));
-  const PageTiming stop = time_page(page, with_planner(profile, fw::PlannerMode::kStopAndGo));
+  VmRunOptions vo;
+  vo.compensate_backlash = options.compensate_backlash;
+  const PageTiming look = time_page(page, with_planner(profile, fw::PlannerMode::kLookAhead), vo);
+  const PageTiming stop = time_page(page, with_planner(profile, fw::PlannerMode::kStopAndGo), vo);
 
   j["engine"] = options.engine;
   j["shaping"] = shaping_name(options.shaping);
@@ -131,11 +167,20 @@ json run_speed(const machine::Profile& profile, const SpeedOptions& options) {
   j["drawn_strokes"] = look.trace.strokes.size();
   j["min_travel_clearance_mm"] =
       std::min(look.min_travel_clearance_mm, stop.min_travel_clearance_mm);
+  j["compensate_backlash"] = options.compensate_backlash;
+  j["junction_rule"] = profile.firmware.junction == fw::JunctionRule::kDeviation ? "deviation"
+                       : profile.firmware.junction == fw::JunctionRule::kJerk    ? "jerk"
+                                                                                 : "both";
+  j["jerk_steps_s"] = {profile.axes[0].jerk, profile.axes[1].jerk, profile.axes[2].jerk};
+  j["junctions"] = junctions_json(look.junctions);
+  j["max_rate_jump_steps_s"] = max_rate_jump(look.junctions);
+  j["stop_and_go_junctions_at_rest"] = stop.junctions.at_rest;
   j["underruns"] = look.underruns;
   j["stop_and_go_underruns"] = stop.underruns;
   j["targets"] = {{"speedup_ge_2", stop.time_s >= 2 * look.time_s},
                   {"within_1.5_of_lower_bound", look.time_s <= 1.5 * look.lower_bound_s},
-                  {"underruns_zero", look.underruns == 0}};
+                  {"underruns_zero", look.underruns == 0},
+                  {"rate_jumps_within_jerk", rate_jumps_within_jerk(look.junctions, profile)}};
   if (!options.out_dir.empty()) {
     const std::string path = options.out_dir + "/bench-speed-page-time.svg";
     write_text_file(path, bars_svg({{"look-ahead", look.time_s},

@@ -9,6 +9,7 @@
 #include "machine/profile.h"
 #include "shaping.h"
 #include "synth/engine.h"
+#include "vm_run.h"
 
 namespace bench {
 
@@ -17,6 +18,7 @@ struct SpeedOptions {
   synth::Options synth;
   bool tiny = false;  // one short line instead of the A5 page (the smoke test)
   Shaping shaping;
+  bool compensate_backlash = false;  // both planners' page runs take up the profile's backlash
   std::string out_dir;
 };
 
@@ -31,8 +33,18 @@ struct PageTiming {
   size_t underruns = 0, moves = 0;
   double pen_down_mm = 0, travel_mm = 0;
   double min_travel_clearance_mm = 0;  // closest pen-up travel came to the paper (VM)
+  vm::JunctionStats junctions;
   ink::Ink trace;
 };
-PageTiming time_page(const ink::Ink& page, const machine::Profile& profile);
+PageTiming time_page(const ink::Ink& page, const machine::Profile& profile,
+                     const VmRunOptions& options = {});
+
+// The junctions of a run as JSON: how many were taken at rest and why, by turn angle, and the
+// largest change of each axis's rate at any of them (steps/s).
+nlohmann::json junctions_json(const vm::JunctionStats& s);
+// The largest change of any axis's rate at a junction, and whether every axis stayed within its
+// profile jerk (with a rounding margin of 0.1 %).
+double max_rate_jump(const vm::JunctionStats& s);
+bool rate_jumps_within_jerk(const vm::JunctionStats& s, const machine::Profile& profile);
 
 }  // namespace bench

@@ -26,6 +26,7 @@ VmRun run_on_vm(const machine::Job& job, const machine::Profile& profile,
     throw std::runtime_error("virtual machine: homing failed: " + homed.message);
   }
   transport.machine().clear_trace();
+  transport.machine().clear_junctions();
   streamer.options().home = false;
   const double t0 = transport.now_s();
   const link::StreamResult r = streamer.run(job, nullptr);
@@ -38,7 +39,9 @@ VmRun run_on_vm(const machine::Job& job, const machine::Profile& profile,
   out.underruns = r.progress.underruns;
   out.max_in_flight = r.max_in_flight;
   out.moves = job.moves.size();
-  out.min_travel_clearance_mm = transport.machine().stats().mechanism.min_travel_clearance_mm;
+  const vm::VmStats stats = transport.machine().stats();
+  out.min_travel_clearance_mm = stats.mechanism.min_travel_clearance_mm;
+  out.junctions = stats.junctions;
   return out;
 }
 

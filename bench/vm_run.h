@@ -8,6 +8,7 @@
 #include "link/streamer.h"
 #include "machine/job.h"
 #include "machine/profile.h"
+#include "vm/junction_meter.h"
 
 namespace bench {
 
@@ -23,6 +24,7 @@ struct VmRun {
   size_t moves = 0;
   // The VM's smallest tip-to-paper gap during pen-up travel (mm): > 0 means no pen-up move dragged.
   double min_travel_clearance_mm = 0;
+  vm::JunctionStats junctions;  // of the job (homing excluded), as the VM saw them executed
 };
 
 // Homes the machine, then streams `job` through link::Streamer over vm::InProcessTransport. Throws

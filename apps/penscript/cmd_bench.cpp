@@ -32,8 +32,9 @@ struct BenchArgs {
   int repeats = 3;
   uint64_t seed = 1;
   double size = 2.5;
-  double pen_up_z = -1;  // < 0: the profile's pen.up_z_mm
-  int pages = 20;        // long: pages of the document
+  double pen_up_z = -1;              // < 0: the profile's pen.up_z_mm
+  int pages = 20;                    // long: pages of the document
+  bool compensate_backlash = false;  // speed: the firmware takes up the profile's backlash
 };
 
 void make_dir(const std::string& dir) {
@@ -76,6 +77,15 @@ void print_summary(const std::string& which, const nlohmann::json& j) {
         num("max_speed_mm_min"), num("profile_max_speed_mm_min"), num("page_time_s"),
         num("stop_and_go_page_time_s"), num("speedup_vs_stop_and_go"), num("lower_bound_s"),
         num("ratio_to_lower_bound"), j["underruns"].get<int>());
+    const nlohmann::json& jn = j["junctions"];
+    std::printf(
+        "junctions (%s rule): %d, %d at rest (%d pen touches/leaves paper, %d lift/drop to "
+        "travel, %d backlash take-up, %d other); largest axis rate jump %.0f steps/s\n",
+        j["junction_rule"].get<std::string>().c_str(), jn["junctions"].get<int>(),
+        jn["at_rest"].get<int>(), jn["at_rest_pen_touches_or_leaves_paper"].get<int>(),
+        jn["at_rest_lift_to_travel_or_travel_to_drop"].get<int>(),
+        jn["at_rest_backlash_takeup"].get<int>(), jn["at_rest_other"].get<int>(),
+        num("max_rate_jump_steps_s"));
   } else if (which == "backlash") {
     for (const char* a : {"x", "y"}) {
       const auto& ax = j["axes"][a];
@@ -179,6 +189,7 @@ int run_bench(const BenchArgs& a) {
     o.synth = so;
     o.tiny = a.tiny;
     o.shaping = bench::shaping_from_name(a.shaping, profile);
+    o.compensate_backlash = a.compensate_backlash;
     o.out_dir = a.out_dir;
     j = bench::run_speed(profile, o);
   } else if (a.which == "synth") {
@@ -283,6 +294,8 @@ const app::CommandRegistration kBench{app::Command{
           ->capture_default_str()
           ->check(CLI::Range(1, 1000));
       sub.add_flag("--tiny", a->tiny, "one short line instead of a page (a quick check)");
+      sub.add_flag("--compensate-backlash", a->compensate_backlash,
+                   "speed: the firmware takes up the profile's backlash on the page runs");
       return [a] { return run_bench(*a); };
     }}};
 

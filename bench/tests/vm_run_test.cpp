@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
+#include "bench/pages.h"
 #include "bench/speed.h"
 #include "machine/transform.h"
 
@@ -43,6 +46,47 @@ TEST(VmRun, LookAheadIsNoSlowerThanStopAndGoAndAboveTheBound) {
   EXPECT_GE(look.time_s, look.lower_bound_s);
   EXPECT_EQ(look.underruns, 0u);
   EXPECT_EQ(look.trace.strokes.size(), 1u);
+}
+
+// A line of real handwriting on the VM, timed with `junction` as the planner's rule.
+bench::PageTiming handwriting_line(fw::JunctionRule junction, double deviation_mm,
+                                   fw::PlannerMode planner = fw::PlannerMode::kLookAhead) {
+  machine::Profile p = machine::default_profile();
+  p.firmware.planner = planner;
+  p.firmware.junction = junction;
+  p.firmware.junction_deviation_mm = deviation_mm;
+  for (auto& a : p.axes) a.jerk = 300;
+  std::unique_ptr<synth::Engine> engine = synth::make_engine("font");
+  const ink::Ink line = bench::write_a5_page(*engine, bench::tiny_text(), synth::Options{});
+  return bench::time_page(line, p);
+}
+
+TEST(VmRun, NoJunctionOfAHandwritingLineExceedsTheJerk) {
+  const bench::PageTiming t = handwriting_line(fw::JunctionRule::kJerk, 0.01);
+  const vm::JunctionStats& j = t.junctions;
+  ASSERT_GT(j.junctions, 200u);
+  EXPECT_TRUE(bench::rate_jumps_within_jerk(j, machine::default_profile()))
+      << bench::junctions_json(j).dump();
+  EXPECT_GT(bench::max_rate_jump(j), 250.0) << "the rule lets junctions run close to the limit";
+  EXPECT_GT(j.junctions - j.at_rest, j.junctions / 2) << "most junctions are taken at speed";
+  EXPECT_EQ(j.rest_pen_up, 0u) << "lifts run into the travel, travel into the drop";
+  EXPECT_GT(j.rest_pen, 0u) << "the pen still touches and leaves the paper at rest";
+  EXPECT_EQ(t.underruns, 0u);
+}
+
+TEST(VmRun, TheMeterSeesALooserRuleJumpPastTheJerk) {
+  // Junction deviation 0.05 mm makes axes jump past 300 steps/s at handwriting's corners.
+  const bench::PageTiming t = handwriting_line(fw::JunctionRule::kDeviation, 0.05);
+  EXPECT_GT(bench::max_rate_jump(t.junctions), 320.0);
+  EXPECT_GT(t.junctions.rest_pen_up, 0u) << "under deviation every pen move meets at rest";
+}
+
+TEST(VmRun, StopAndGoTakesEveryJunctionFromRest) {
+  const bench::PageTiming t =
+      handwriting_line(fw::JunctionRule::kJerk, 0.01, fw::PlannerMode::kStopAndGo);
+  ASSERT_GT(t.junctions.junctions, 200u);
+  EXPECT_EQ(t.junctions.at_rest, t.junctions.junctions);
+  EXPECT_EQ(bench::max_rate_jump(t.junctions), 0.0);
 }
 
 TEST(TraceSpeed, StretchOfAtLeastTheWindow) {
