@@ -25,6 +25,7 @@
 #include "machine/job_time.h"
 #include "machine/preview.h"
 #include "machine/resume.h"
+#include "machine/shaping.h"
 #include "machine/transform.h"
 #include "synth/engine.h"
 #include "text/layout.h"
@@ -51,6 +52,7 @@ struct WriteArgs {
   size_t chars_per_line = 0;
   bool dry_run = false, show_travel = false, servo = false;
   bool home_check = true;  // home after the last page and report steps lost (--no-home-check)
+  bool shaping = true;     // simplify each page to the machine and order its strokes (--no-shaping)
   std::string svg, gcode, ink_file, trace_file, job_file;
   int only_page = 0;
   std::string journal_path;  // empty: journal::Journal::default_path()
@@ -426,6 +428,12 @@ int run_write(const WriteArgs& a) {
     PageJob pj;
     pj.page = i;
     pj.intended = layout.pages[i].ink;
+    // Simplified to the machine's resolution and its strokes ordered within each line: the intended
+    // ink is the shaped one, so the preview, the journal and a resume all see what is drawn.
+    if (a.shaping) {
+      pj.intended = machine::shape_page(pj.intended, machine::shape_options(profile),
+                                        text::line_pitch_mm(lo.page, so.x_height_mm));
+    }
     try {
       pj.job = transform.build_job(pj.intended);
     } catch (const machine::BoundsError& e) {
@@ -618,6 +626,9 @@ const app::CommandRegistration kWrite{app::Command{
       sub.add_option("--vm-faults", a->vm_faults,
                      "faults the virtual machine injects, as `penscript vm --faults`: "
                      "drop=P,corrupt=P,dup=P,skip=P,reset-at=S,close-at=S,switch-at=AXIS@S,seed=N");
+      sub.add_flag("!--no-shaping", a->shaping,
+                   "write each page's ink as laid out: no simplification to the machine's "
+                   "resolution, no reordering of the strokes within a line");
       sub.add_flag("!--no-home-check", a->home_check,
                    "do not home after the last page to check for lost steps");
       sub.add_option("--engine", a->engine, "handwriting engine")->capture_default_str();

@@ -164,6 +164,10 @@ void plan_hard_line(const HardLine& h, int index, double width, double space, co
 
 }  // namespace
 
+double line_pitch_mm(const PageOptions& page, double x_height_mm) {
+  return page.line_spacing_mm > 0 ? page.line_spacing_mm : kDefaultPitch * x_height_mm;
+}
+
 double ink_extent(const ink::Ink& line) {
   ink::Box b = ink::bounds(line);
   return b.empty ? 0 : std::max(0.0, b.max_x);
@@ -289,7 +293,7 @@ Layout lay_out(const std::string& input, synth::Engine& engine, const synth::Opt
   }
 
   // Lines onto pages.
-  const double pitch = page.line_spacing_mm > 0 ? page.line_spacing_mm : kDefaultPitch * xh;
+  const double pitch = line_pitch_mm(page, xh);
   const double first = page.margin_top_mm + kAscent * xh;
   const double last = page.height_mm - page.margin_bottom_mm - kDescent * xh;
   if (first > last) throw TextError("the page is too short for one line between its margins");

@@ -41,6 +41,9 @@ Layout lay_out(const std::string& text, synth::Engine& engine, const synth::Opti
 // Refuses text the engine cannot write: each character once, with where it first appears.
 void check_supported(const std::vector<SourceLine>& source, const synth::Engine& engine);
 
+// The distance between the baselines of two lines: line_spacing_mm, or 3.2 x-heights when 0.
+double line_pitch_mm(const PageOptions& page, double x_height_mm);
+
 // Width of a line's ink from its origin (x = 0) to its right-most point.
 double ink_extent(const ink::Ink& line);
 
