@@ -166,6 +166,13 @@ app::CommandRegistration adapt_command{
        sub.add_option("--patience", o.patience, "evaluations without improvement before stopping")
            ->capture_default_str();
        sub.add_flag("--no-augment", a->no_augment, "no slant/scale/speed jitter");
+       sub.add_option("--rehearsal", o.rehearsal,
+                      "lines like the pretraining corpus's joining every batch (keeps other texts "
+                      "legible); 0 = none")
+           ->capture_default_str();
+       sub.add_option("--l2-sp", o.l2_sp,
+                      "weight of the pull towards the pretrained weights (lambda * |w - w0|^2)")
+           ->capture_default_str();
        sub.add_option("--x-height", a->x_height,
                       "the samples' x-height in their units, baseline at y = 0 (corpus lines: "
                       "2.5); default: estimated from the ink");

@@ -111,8 +111,9 @@ int main(int argc, char** argv) {
               out = "/tmp/style-bench", figure;
   size_t n_writers = 3, n_eval = 8;
   std::vector<size_t> sizes = {5, 10, 20};
-  int steps = 150, threads = 2;
+  int steps = -1, threads = 2;  // steps -1: AdaptOptions' default
   bool do_ocr = true;
+  synth::rnn::AdaptOptions tuning;  // the post-training settings (defaults: penscript adapt's)
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -139,10 +140,21 @@ int main(int argc, char** argv) {
       figure = next();
     else if (a == "--no-ocr")
       do_ocr = false;
+    else if (a == "--train")
+      tuning.trainable = synth::rnn::parse_trainable(next());
+    else if (a == "--lr")
+      tuning.learning_rate = std::stod(next());
+    else if (a == "--l2-sp")
+      tuning.l2_sp = std::stod(next());
+    else if (a == "--rehearsal")
+      tuning.rehearsal = std::stoul(next());
+    else if (a == "--patience")
+      tuning.patience = std::stoi(next());
     else {
       std::cerr << "usage: style_bench [--model FILE] [--corpus DIR] [--writers N] [--sizes "
                    "5,10,20] [--eval N] [--steps N] [--threads N] [--out DIR] [--figure FILE.svg] "
-                   "[--no-ocr]\n";
+                   "[--no-ocr] [--train output|top|all] [--lr X] [--l2-sp X] [--rehearsal N] "
+                   "[--patience N]\n";
       return 2;
     }
   }
@@ -152,7 +164,11 @@ int main(int argc, char** argv) {
     const synth::rnn::ModelFile model = synth::rnn::load_model_file(model_path);
     const auto training = model.header.value("training", nlohmann::json::object());
     std::cout << "model " << model_path << ": step " << training.value("steps", 0) << ", valid "
-              << training.value("valid_nats_per_point", 0.0) << " nats/point\n";
+              << training.value("valid_nats_per_point", 0.0) << " nats/point\n"
+              << "post-training: --train " << synth::rnn::trainable_name(tuning.trainable)
+              << " --lr " << tuning.learning_rate << " --steps "
+              << (steps >= 0 ? steps : tuning.steps) << " --l2-sp " << tuning.l2_sp
+              << " --rehearsal " << tuning.rehearsal << " --patience " << tuning.patience << "\n";
     const synth::corpus::Meta meta = synth::corpus::read_meta(corpus + "/meta.json");
     // Which of this corpus's fonts the network never saw: not in its training corpus's fonts
     // (bench/style/heldout holds such a font; run.sh --heldout-font makes a corpus of it).
@@ -244,8 +260,19 @@ int main(int argc, char** argv) {
       o.seed = 11;
       o.style = "none";
       const auto base_lines = measure("pretrained", 0, o, 0, "");
-      std::cout << "| " << w->id << " | - | the writer's own lines (floor) | " << self << " | | | |"
-                << std::endl;
+      // The ceiling for legibility: the writer's own evaluation lines through the same OCR.
+      std::string own_cer;
+      if (do_ocr) {
+        const auto c = cer_counts(inks(eval), out, tag + "-own");
+        Cell& cell = totals["the writer's own lines"];
+        cell.distance += self;
+        cell.edits += c.first;
+        cell.chars += c.second;
+        ++cell.n;
+        own_cer = std::to_string(100.0 * double(c.first) / double(c.second)) + " %";
+      }
+      std::cout << "| " << w->id << " | - | the writer's own lines (floor) | " << self << " | "
+                << own_cer << " | | |" << std::endl;
       for (size_t n : sizes) {
         std::vector<synth::rnn::StyleSample> samples;
         for (size_t i = 0; i < n; ++i) {
@@ -256,11 +283,11 @@ int main(int argc, char** argv) {
           s.label = tag + " line " + std::to_string(i);
           samples.push_back(s);
         }
-        synth::rnn::AdaptOptions ao;
+        synth::rnn::AdaptOptions ao = tuning;
         ao.model_path = model_path;
         ao.style = "bench-" + tag + "-" + std::to_string(n);
         ao.output = out + "/" + ao.style + ".psstyle";
-        ao.steps = steps;
+        if (steps >= 0) ao.steps = steps;
         ao.threads = threads;
         const synth::rnn::AdaptResult r = synth::rnn::adapt_style(ao, samples);
         // Priming alone: the same line the style primes with, through the base network.
@@ -277,6 +304,8 @@ int main(int argc, char** argv) {
         std::ostringstream note;
         note << std::fixed << std::setprecision(3) << r.heldout_before << " -> " << r.heldout_after
              << " (" << r.best_step << " of " << r.steps << ")";
+        if (ao.rehearsal > 0)
+          note << "; rehearsal " << r.rehearsal_before << " -> " << r.rehearsal_after;
         const auto adapted = measure("adapted", n, o, r.seconds, note.str());
         if (w == chosen.front() && n == max_size) {
           fig_own = synth::corpus::ink_from_record(eval.front());

@@ -55,6 +55,14 @@ synth::rnn::AdaptOptions options_from(const std::string& style, const json& body
       throw ApiError(400, "'learning_rate' must be a number in (0, 1]");
     o.learning_rate = lr.get<double>();
   }
+  o.rehearsal =
+      static_cast<size_t>(int_option(body, "rehearsal", static_cast<int>(o.rehearsal), 0, 256));
+  if (body.contains("l2_sp")) {
+    const json& l2 = body["l2_sp"];
+    if (!l2.is_number() || !(l2.get<double>() >= 0) || l2.get<double>() > 1e6)
+      throw ApiError(400, "'l2_sp' must be a number from 0 to 1e6");
+    o.l2_sp = l2.get<double>();
+  }
   if (body.contains("trainable")) {
     if (!body["trainable"].is_string()) throw ApiError(400, "'trainable' must be a string");
     o.trainable = synth::rnn::parse_trainable(body["trainable"]);  // invalid_argument: 400

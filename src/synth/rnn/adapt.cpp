@@ -14,6 +14,7 @@
 
 #include "synth/corpus/corpus.h"
 #include "synth/rnn/dataset.h"
+#include "synth/rnn/rehearsal.h"
 #include "synth/rnn/rnn_engine.h"
 #include "synth/rnn/style.h"
 #include "synth/rnn/style_file.h"
@@ -32,6 +33,8 @@ constexpr size_t kMaxPoints = 1200;
 // more than the sampler's runaway limit (40 per character) is not one line of it either.
 constexpr double kMinPointsPerChar = 1.0;
 constexpr double kMaxPointsPerChar = 40.0;
+// Rehearsal lines that never train, for measuring what post-training does to other hands.
+constexpr size_t kRehearsalGuard = 4;
 
 // The sample in x-heights, baseline at y = 0, starting at x = 0: [x, y, eos].
 Points normalised_points(const StyleSample& sample) {
@@ -235,8 +238,27 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
   for (size_t i : held)
     held_clean.push_back(encode(prepare_line(samples[i].text, points[i], prep), info));
 
+  // Rehearsal: a pool to draw each step's lines from, and a few more that never train, whose loss
+  // says whether the network still writes pretraining-like text as well as it did.
+  std::vector<Example> rehearsal_pool, rehearsal_guard;
+  if (options.rehearsal > 0) {
+    std::vector<std::string> texts;
+    for (size_t i : train) texts.push_back(samples[i].text);
+    const size_t pool = std::max<size_t>(32, 4 * options.rehearsal);
+    for (const StyleSample& s :
+         rehearsal_samples(pool + kRehearsalGuard, options.seed, texts, info.alphabet)) {
+      if (!unknown_characters(info.alphabet, s.text).empty()) continue;
+      const Line line = prepare_line(s.text, normalised_points(s), prep);
+      if (!usable(line, prep)) continue;
+      (rehearsal_guard.size() < kRehearsalGuard ? rehearsal_guard : rehearsal_pool)
+          .push_back(encode(line, info));
+    }
+    if (rehearsal_pool.empty()) throw std::runtime_error("no usable rehearsal lines");
+  }
+
   const std::vector<std::string> names = trainable_names(options.trainable, info);
   FineTuner tuner(base, names, options.learning_rate, options.clip_norm, options.threads);
+  if (options.l2_sp > 0) tuner.anchor(options.l2_sp);
 
   AdaptResult result;
   result.train_lines = train.size();
@@ -244,6 +266,7 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
   result.heldout_samples = held;
   result.train_before = tuner.loss(train_clean);
   result.heldout_before = held.empty() ? 0 : tuner.loss(held_clean);
+  result.rehearsal_before = rehearsal_guard.empty() ? 0 : tuner.loss(rehearsal_guard);
   const std::map<std::string, Tensor> pretrained = tuner.parameters();
   std::map<std::string, Tensor> best_params;  // empty: the pretrained parameters are the best
   double best = result.heldout_before;
@@ -263,13 +286,17 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
     else
       for (size_t i : train)
         batch.push_back(encode(jittered(samples[i].text, points[i], spacing, rng), info));
+    for (size_t k = 0; k < options.rehearsal; ++k)
+      batch.push_back(rehearsal_pool[rng() % rehearsal_pool.size()]);
     AdaptProgress p;
+    p.batch_lines = batch.size();
     p.train_loss = tuner.step(batch);
     p.step = ++step;
     p.total = options.steps;
     if (!held.empty() && (step % options.validate_every == 0 || step == options.steps)) {
       p.evaluated = true;
       p.heldout_loss = tuner.loss(held_clean);
+      if (!rehearsal_guard.empty()) p.rehearsal_loss = tuner.loss(rehearsal_guard);
       if (p.heldout_loss < best) {
         best = p.heldout_loss;
         best_step = step;
@@ -296,6 +323,7 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
   result.best_step = best_step;
   tuner.set_parameters(best_step > 0 ? best_params : pretrained);
   result.train_after = tuner.loss(train_clean);
+  result.rehearsal_after = rehearsal_guard.empty() ? 0 : tuner.loss(rehearsal_guard);
   result.heldout_after = held.empty() ? 0 : best;
   const size_t priming = priming_choice(samples, train);
   result.priming_text = samples[priming].text;
@@ -314,6 +342,10 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
                   {"heldout_lines", held.size()},
                   {"trainable", trainable_name(options.trainable)},
                   {"learning_rate", options.learning_rate},
+                  {"l2_sp", options.l2_sp},
+                  {"rehearsal", options.rehearsal},
+                  {"rehearsal_before", result.rehearsal_before},
+                  {"rehearsal_after", result.rehearsal_after},
                   {"steps", step},
                   {"best_step", best_step},
                   {"augment", options.augment},

@@ -7,10 +7,12 @@
 // What keeps a dozen lines from destroying what the network learnt on 12 000 (docs/training.md):
 // only the upper part of the network trains by default (the last LSTM layer and the mixture
 // output; the first layer and the attention window, which align the pen with the text and so
-// carry the legibility, stay frozen), a low learning rate, few steps, light augmentation (slant,
-// scale and speed jitter of the samples, new each step), and early stopping on held-out lines
-// that never train: the file keeps the parameters with the best held-out loss, which may be the
-// pretrained ones.
+// carry the legibility, stay frozen), a low learning rate (1e-4: 3e-4 lost legibility), few
+// steps, rehearsal (8 lines like the pretraining corpus's, other hands of the shipped fonts, join
+// every batch: rehearsal.h), light augmentation (slant, scale and speed jitter of the samples, new
+// each step), and early stopping on held-out lines that never train: the file keeps the
+// parameters with the best held-out loss, which may be the pretrained ones. An L2 pull towards the
+// pretrained weights (L2-SP) is available but off: at 0.1 it did not help (docs/training.md).
 #pragma once
 #include <atomic>
 #include <cstdint>
@@ -56,7 +58,7 @@ struct AdaptOptions {
   std::string style;       // the style's name: letters, digits, '-', '_' (used for the file name)
   std::string output;      // the style file; "" = style_file_path(style)
   int steps = 150;         // at most this many updates
-  double learning_rate = 3e-4;
+  double learning_rate = 1e-4;  // 3e-4 lost legibility (docs/training.md)
   double clip_norm = 3.0;
   Trainable trainable = Trainable::top;
   size_t heldout = 1;        // lines held out for early stopping (never trained on); 0 = none
@@ -66,14 +68,22 @@ struct AdaptOptions {
   double max_seconds = 540;  // stop (keeping the best) when the wall clock passes this
   uint64_t seed = 1;         // the held-out choice, the augmentation and the batch order
   int threads = 2;           // libtorch threads
+  // L2-SP: lambda * sum ||w - w0||^2 over the trained parameters added to each step's loss (nats
+  // per point), w0 the pretrained values; 0 = off.
+  double l2_sp = 0;
+  // Rehearsal: this many lines like the pretraining corpus's (rehearsal.h), drawn anew each step
+  // from a pool, join every batch; 0 = off.
+  size_t rehearsal = 8;
 };
 
 struct AdaptProgress {
   int step = 0, total = 0;
-  double train_loss = 0;    // nats per point of this step's batch (augmented)
-  double heldout_loss = 0;  // nats per point of the held-out lines, when evaluated
-  bool evaluated = false;   // heldout_loss was computed at this step
-  double best_heldout = 0;  // the best so far (step 0 = the pretrained network)
+  double train_loss = 0;      // nats per point of this step's batch (augmented)
+  size_t batch_lines = 0;     // lines in this step's batch: the training lines and rehearsal's
+  double heldout_loss = 0;    // nats per point of the held-out lines, when evaluated
+  bool evaluated = false;     // heldout_loss was computed at this step
+  double best_heldout = 0;    // the best so far (step 0 = the pretrained network)
+  double rehearsal_loss = 0;  // nats per point of held-out rehearsal lines, when evaluated
   int best_step = 0;
   double seconds = 0;
 };
@@ -86,6 +96,8 @@ struct AdaptResult {
   int steps = 0, best_step = 0;
   double train_before = 0, train_after = 0;      // nats/point on the training lines (no jitter)
   double heldout_before = 0, heldout_after = 0;  // nats/point on the held-out lines (best step)
+  // nats/point on rehearsal lines that never train (with rehearsal on), pretrained and kept
+  double rehearsal_before = 0, rehearsal_after = 0;
   size_t train_lines = 0, heldout_lines = 0;
   std::vector<size_t> heldout_samples;  // indices into `samples` of the held-out lines
   std::string priming_text;             // the sample kept for priming

@@ -476,6 +476,8 @@ struct FineTuner::Impl {
   Network net;
   Adam adam;
   double learning_rate = 0, clip_norm = 0;
+  double anchor_lambda = 0;
+  std::map<std::string, torch::Tensor> anchor;  // w0 of anchor()
 };
 
 FineTuner::FineTuner(const ModelFile& base, const std::vector<std::string>& trainable,
@@ -508,7 +510,11 @@ double FineTuner::step(const std::vector<Example>& batch_lines) {
   torch::Tensor total = point_loss(forward(net, batch), batch, net.info.sizes.mixtures).sum();
   const double loss_sum = total.item<double>();
   if (net.names.empty()) return loss_sum / double(batch.points);
-  (total / double(batch.points)).backward();
+  torch::Tensor objective = total / double(batch.points);
+  if (impl_->anchor_lambda > 0)
+    for (const auto& [name, w0] : impl_->anchor)
+      objective = objective + impl_->anchor_lambda * (net.p.at(name) - w0).pow(2).sum();
+  objective.backward();
   const double norm = clip_gradients(net, impl_->clip_norm);
   if (std::isfinite(loss_sum) && std::isfinite(norm))
     adam_step(net, impl_->adam, impl_->learning_rate);
@@ -519,6 +525,24 @@ double FineTuner::step(const std::vector<Example>& batch_lines) {
 
 double FineTuner::loss(const std::vector<Example>& examples) {
   return evaluate(impl_->net, examples, 16).per_point;
+}
+
+void FineTuner::anchor(double lambda) {
+  if (!(lambda >= 0) || !std::isfinite(lambda))
+    throw std::invalid_argument("the L2-SP weight must be 0 or more");
+  impl_->anchor_lambda = lambda;
+  impl_->anchor.clear();
+  torch::NoGradGuard no_grad;
+  for (const std::string& name : impl_->net.names)
+    impl_->anchor[name] = impl_->net.p.at(name).detach().clone();
+}
+
+double FineTuner::anchor_distance() const {
+  torch::NoGradGuard no_grad;
+  double sum = 0;
+  for (const auto& [name, w0] : impl_->anchor)
+    sum += (impl_->net.p.at(name) - w0).pow(2).sum().item<double>();
+  return sum;
 }
 
 std::map<std::string, synth::rnn::Tensor> FineTuner::parameters() const {

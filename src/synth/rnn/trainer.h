@@ -76,6 +76,12 @@ class FineTuner {
   double step(const std::vector<Example>& batch);
   // Nats per point of `examples` with the current parameters, no update.
   double loss(const std::vector<Example>& examples);
+  // L2-SP (Li et al. 2018): from now on every step adds lambda * sum ||w - w0||^2 over the trained
+  // parameters to its loss, w0 their values now (the pretrained ones), a pull back towards what
+  // the network knew that a dozen lines cannot outweigh. lambda 0 turns it off.
+  void anchor(double lambda);
+  // sum ||w - w0||^2 now (0 before anchor()); the penalty is lambda times this.
+  double anchor_distance() const;
   // The trained parameters' current values, by name (without the "p/" prefix).
   std::map<std::string, Tensor> parameters() const;
   void set_parameters(const std::map<std::string, Tensor>& values);

@@ -8,8 +8,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 
 #include "synth/corpus/corpus.h"
+#include "synth/rnn/rehearsal.h"
 #include "synth/rnn/rnn_engine.h"
 #include "synth/rnn/style_file.h"
 #include "synth/rnn/tests/synthetic.h"
@@ -239,6 +241,100 @@ TEST(Adapt, CancelledBeforeAnyImprovementWritesNothing) {
   EXPECT_LT(kept.steps, o.steps);
   EXPECT_GT(kept.best_step, 0);
   EXPECT_TRUE(std::filesystem::exists(o.output));
+}
+
+TEST(Adapt, L2SpIsZeroAtThePretrainedWeightsAndHoldsThemBack) {
+  const std::string dir = testing::temp_dir("adapt-l2sp");
+  const ModelFile base = load_model_file(tiny_model(dir, 3));
+  const ModelInfo info = info_from_json(base.header, "tiny");
+  std::vector<Example> batch;
+  for (const StyleSample& s : samples(kTexts, 1))
+    batch.push_back(encode(sample_line(s, model_spacing(base)), info));
+  const std::vector<std::string> names = {"out_w", "out_b"};
+  auto moved = [&](double lambda) {
+    FineTuner tuner(base, names, 1e-2, 3.0, 1);
+    tuner.anchor(lambda);
+    EXPECT_EQ(tuner.anchor_distance(), 0.0);  // at the pretrained weights
+    double last = 0;
+    for (int i = 0; i < 10; ++i) {
+      tuner.step(batch);
+      const double d = tuner.anchor_distance();
+      EXPECT_GE(d, last * 0.5);  // no collapse back to the start on the way
+      last = d;
+    }
+    return last;
+  };
+  const double free = moved(0), pulled = moved(10);
+  EXPECT_GT(free, 0);
+  EXPECT_GT(pulled, 0);
+  // A strong pull keeps the weights much nearer the pretrained ones.
+  EXPECT_LT(pulled, 0.5 * free) << free << " vs " << pulled;
+  FineTuner tuner(base, names, 1e-2, 3.0, 1);
+  EXPECT_THROW(tuner.anchor(-1), std::invalid_argument);
+}
+
+// The ink's coordinates in order, to compare two lines exactly.
+std::vector<double> coordinates(const ink::Ink& ink) {
+  std::vector<double> out;
+  for (const ink::Stroke& s : ink.strokes) {
+    out.push_back(double(s.size()));
+    for (const ink::Point& p : s) out.insert(out.end(), {p.x, p.y});
+  }
+  return out;
+}
+
+TEST(Adapt, RehearsalLinesAreOtherHandsOfTheShippedFonts) {
+  const std::vector<StyleSample> a = rehearsal_samples(6, 7, {"abc"});
+  ASSERT_EQ(a.size(), 6u);
+  std::set<std::string> labels;
+  for (const StyleSample& s : a) {
+    EXPECT_FALSE(s.text.empty());
+    EXPECT_LE(s.text.size(), 40u);
+    EXPECT_FALSE(s.ink.strokes.empty()) << s.label;
+    EXPECT_DOUBLE_EQ(s.x_height, 2.5);
+    labels.insert(s.label);
+  }
+  EXPECT_GT(labels.size(), 1u);
+  // Deterministic from the seed; another seed, other lines.
+  const std::vector<StyleSample> again = rehearsal_samples(6, 7, {"abc"});
+  const std::vector<StyleSample> other = rehearsal_samples(6, 8, {"abc"});
+  size_t same = 0, differ = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    same += a[i].text == again[i].text && coordinates(a[i].ink) == coordinates(again[i].ink);
+    differ += a[i].text != other[i].text || coordinates(a[i].ink) != coordinates(other[i].ink);
+  }
+  EXPECT_EQ(same, a.size());
+  EXPECT_GT(differ, 0u);
+  // Texts the network cannot write give way to the fallback texts.
+  for (const StyleSample& s : rehearsal_samples(4, 7, {"ab ca", "cab"}, " abc"))
+    EXPECT_EQ(s.text.find_first_not_of(" abc"), std::string::npos) << s.text;
+  EXPECT_TRUE(rehearsal_samples(0, 7, {}).empty());
+}
+
+TEST(Adapt, RehearsalLinesJoinEveryBatchAndAreMeasured) {
+  const std::string dir = testing::temp_dir("adapt-rehearsal");
+  AdaptOptions o = tiny_options(dir, tiny_model(dir, 3));
+  o.steps = 6;
+  o.validate_every = 2;
+  o.rehearsal = 3;
+  std::vector<size_t> sizes;
+  size_t measured = 0;
+  const AdaptResult r = adapt_style(o, samples(kTexts, 1), [&](const AdaptProgress& p) {
+    sizes.push_back(p.batch_lines);
+    if (p.evaluated && std::isfinite(p.rehearsal_loss) && p.rehearsal_loss != 0) ++measured;
+  });
+  EXPECT_EQ(sizes, std::vector<size_t>(6, 4 + 3));  // 4 training lines + 3 rehearsal lines
+  EXPECT_EQ(measured, 3u);
+  EXPECT_TRUE(std::isfinite(r.rehearsal_before));
+  EXPECT_NE(r.rehearsal_before, 0);
+  const StyleFile style = load_style_file(o.output, load_model_file(o.model_path));
+  EXPECT_EQ(style.record.at("rehearsal").get<size_t>(), 3u);
+  // Without rehearsal, the batch is the training lines only.
+  o.rehearsal = 0;
+  sizes.clear();
+  adapt_style(o, samples(kTexts, 1),
+              [&](const AdaptProgress& p) { sizes.push_back(p.batch_lines); });
+  EXPECT_EQ(sizes, std::vector<size_t>(6, 4));
 }
 
 }  // namespace
