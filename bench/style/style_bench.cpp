@@ -5,6 +5,7 @@
 // (`--psm 13`, the fixed rendering of bench/legibility) of the same generated lines.
 //   style_bench [--model FILE] [--corpus DIR] [--writers N] [--sizes 5,10,20] [--eval N]
 //               [--steps N] [--threads N] [--out DIR] [--figure FILE.svg] [--no-ocr]
+//               [--train output|top|all] [--lr X] [--l2-sp X] [--rehearsal N] [--pool N]
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -110,6 +111,9 @@ int main(int argc, char** argv) {
   std::string model_path = synth::rnn::default_model_path(), corpus = "/work/corpus",
               out = "/tmp/style-bench", figure;
   size_t n_writers = 3, n_eval = 8;
+  // Lines kept for adaptation before the evaluation lines; 0: the largest size. Giving the same
+  // pool to runs of different --sizes makes their cells the same as one run's (run in parallel).
+  size_t pool_size = 0;
   std::vector<size_t> sizes = {5, 10, 20};
   int steps = -1, threads = 2;  // steps -1: AdaptOptions' default
   bool do_ocr = true;
@@ -148,13 +152,15 @@ int main(int argc, char** argv) {
       tuning.l2_sp = std::stod(next());
     else if (a == "--rehearsal")
       tuning.rehearsal = std::stoul(next());
+    else if (a == "--pool")
+      pool_size = std::stoul(next());
     else if (a == "--patience")
       tuning.patience = std::stoi(next());
     else {
       std::cerr << "usage: style_bench [--model FILE] [--corpus DIR] [--writers N] [--sizes "
                    "5,10,20] [--eval N] [--steps N] [--threads N] [--out DIR] [--figure FILE.svg] "
                    "[--no-ocr] [--train output|top|all] [--lr X] [--l2-sp X] [--rehearsal N] "
-                   "[--patience N]\n";
+                   "[--patience N] [--pool N]\n";
       return 2;
     }
   }
@@ -189,7 +195,7 @@ int main(int argc, char** argv) {
           << "note: every font of this corpus was in pretraining: only held-out writers "
              "are measured (bash bench/style/run.sh --heldout-font for a font it never saw)\n";
     }
-    const size_t max_size = *std::max_element(sizes.begin(), sizes.end());
+    const size_t max_size = std::max(pool_size, *std::max_element(sizes.begin(), sizes.end()));
     const std::set<int> ids(meta.valid_writers.begin(), meta.valid_writers.end());
     std::map<int, Writer> writers = read_writers(corpus, ids, model, max_size + n_eval);
 

@@ -366,6 +366,9 @@ TEST_F(AdaptApiTest, RefusesWhatItCannotAdaptAndTouchesNothing) {
   adapt("solo", {{"steps", 0}}, 400);
   adapt("solo", {{"learning_rate", "fast"}}, 400);
   adapt("solo", {{"trainable", "everything"}}, 400);
+  adapt("solo", {{"rehearsal", -1}}, 400);
+  adapt("solo", {{"l2_sp", "strong"}}, 400);
+  adapt("solo", {{"l2_sp", -0.5}}, 400);
   post("/api/samples", {{"style", "default"}, {"text", "abc"}, {"strokes", strokes_for("abc")}});
   post("/api/samples", {{"style", "default"}, {"text", "cab"}, {"strokes", strokes_for("cab")}});
   const json reserved = adapt("default", json::object(), 400);  // the name of the shipped style
