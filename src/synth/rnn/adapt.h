@@ -57,7 +57,7 @@ struct AdaptOptions {
   std::string model_path;  // the base network; "" = the shipped model (default_model_path())
   std::string style;       // the style's name: letters, digits, '-', '_' (used for the file name)
   std::string output;      // the style file; "" = style_file_path(style)
-  int steps = 150;         // at most this many updates
+  int steps = 40;  // at most this many updates: longer runs lost legibility (docs/training.md)
   double learning_rate = 1e-4;  // 3e-4 lost legibility (docs/training.md)
   double clip_norm = 3.0;
   Trainable trainable = Trainable::top;
