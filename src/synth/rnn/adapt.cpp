@@ -245,15 +245,20 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
     std::vector<std::string> texts;
     for (size_t i : train) texts.push_back(samples[i].text);
     const size_t pool = std::max<size_t>(32, 4 * options.rehearsal);
-    for (const StyleSample& s :
-         rehearsal_samples(pool + kRehearsalGuard, options.seed, texts, info.alphabet)) {
+    std::vector<StyleSample> lines;
+    try {
+      lines = rehearsal_samples(pool + kRehearsalGuard, options.seed, texts, info.alphabet);
+    } catch (const std::exception&) {
+      // No stroke fonts in this data folder: post-training goes on without rehearsal (the style
+      // file's record says rehearsal_lines 0) rather than failing the writer's run.
+    }
+    for (const StyleSample& s : lines) {
       if (!unknown_characters(info.alphabet, s.text).empty()) continue;
       const Line line = prepare_line(s.text, normalised_points(s), prep);
       if (!usable(line, prep)) continue;
       (rehearsal_guard.size() < kRehearsalGuard ? rehearsal_guard : rehearsal_pool)
           .push_back(encode(line, info));
     }
-    if (rehearsal_pool.empty()) throw std::runtime_error("no usable rehearsal lines");
   }
 
   const std::vector<std::string> names = trainable_names(options.trainable, info);
@@ -286,7 +291,7 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
     else
       for (size_t i : train)
         batch.push_back(encode(jittered(samples[i].text, points[i], spacing, rng), info));
-    for (size_t k = 0; k < options.rehearsal; ++k)
+    for (size_t k = 0; k < options.rehearsal && !rehearsal_pool.empty(); ++k)
       batch.push_back(rehearsal_pool[rng() % rehearsal_pool.size()]);
     AdaptProgress p;
     p.batch_lines = batch.size();
@@ -343,7 +348,7 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
                   {"trainable", trainable_name(options.trainable)},
                   {"learning_rate", options.learning_rate},
                   {"l2_sp", options.l2_sp},
-                  {"rehearsal", options.rehearsal},
+                  {"rehearsal", rehearsal_pool.empty() ? 0 : options.rehearsal},
                   {"rehearsal_before", result.rehearsal_before},
                   {"rehearsal_after", result.rehearsal_after},
                   {"steps", step},
