@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cmath>
 #include <exception>
 #include <stdexcept>
@@ -111,8 +112,8 @@ struct Sampler::Impl {
 
   // One step of one line with input x (normalised, already in s.head(3)): afterwards l.y holds the
   // raw outputs; `passed_end` says whether the attention has passed the last character, `focus` is
-  // the character it is most on.
-  void step(LineState& l, bool* passed_end, int* focus) const {
+  // the character it is most on, `end_share` the attention past the end over that on `focus`.
+  void step(LineState& l, bool* passed_end, int* focus, float* end_share = nullptr) const {
     layer(l, 0);
     l.abk.noalias() = win_w * l.s.segment(h_at(0), h);
     l.abk = (l.abk + win_b).array().exp().matrix();
@@ -141,6 +142,7 @@ struct Sampler::Impl {
       }
     }
     if (passed_end) *passed_end = last_best > best;
+    if (end_share) *end_share = best > 0 ? last_best / best : 1.0f;
     if (focus) *focus = best_u;
     for (Eigen::Index n = 1; n < layers; ++n) layer(l, n);
     l.y.noalias() = out_w * l.s.segment(h_at(0), layers * h);
@@ -215,10 +217,13 @@ struct Sampler::Impl {
     const int text_start = int(prefix.size());
     bool in_text = text_start == 0;
     size_t leftover = 0;
+    size_t stroke_start = 0;
+    float stroke_start_share = 0;
     for (;;) {
       bool passed = false;
       int focus = 0;
-      step(l, &passed, &focus);
+      float end_share = 0;
+      step(l, &passed, &focus, &end_share);
       const auto n = draw(l.y, sampling_bias, options.temperature, rng, pi);
       for (int d = 0; d < 3; ++d) l.s(d) = n[size_t(d)];
       on_focus = focus == last_focus ? on_focus + 1 : 0;
@@ -233,9 +238,22 @@ struct Sampler::Impl {
       const float dx = n[0] * info.norm.std[0] + info.norm.mean[0];
       const float dy = n[1] * info.norm.std[1] + info.norm.mean[1];
       const bool pen_down = !out.offsets.empty() && out.offsets.back()[2] < 0.5f;
+      if (!pen_down) {
+        stroke_start = out.offsets.size();
+        stroke_start_share = end_share;
+      }
       out.offsets.push_back({dx, dy, n[2]});
       const bool wild = pen_down && std::hypot(dx, dy) > 4.0f;  // a scribble, not a letter
       if (passed) {
+        // A stroke the pen began while the attention was already moving past the end belongs to
+        // no character: the network starting the letter after the last one. Kept, it is a dot
+        // that Tesseract reads as '.' or ':' (on 25 of 60 bench lines). After a final
+        // punctuation mark that dot is the mark itself, so only a letter or digit is trimmed.
+        const bool ends_in_letter =
+            !text.empty() && std::isalnum(static_cast<unsigned char>(text.back()));
+        if (ends_in_letter && stroke_start > 0 &&
+            double(stroke_start_share) >= options.trailing_stroke_share)
+          out.offsets.resize(stroke_start);
         out.offsets.back()[2] = 1;
         return out;
       }

@@ -29,6 +29,12 @@ struct SampleOptions {
   int max_retries = 3;
   double retry_bias_step = 0.75;
   int threads = 1;  // lines are shared out over this many threads, longest first
+  // When the text ends in a letter or digit, the line's last stroke is dropped if at its first
+  // point the attention past the end was already this share of that on the nearest character:
+  // the network had begun a letter after the text. On the step-15353 network, 182 bench lines: 141
+  // such strokes started at shares >= 1 (one point, drawn as a stray dot), the last letter's own
+  // strokes at < 0.05 (37 lines), 4 between 0.05 and 1. Infinity keeps every stroke.
+  double trailing_stroke_share = 0.1;
 };
 
 // Handwriting to imitate (Graves 5.5): the network first reads these offsets (x-heights, as a

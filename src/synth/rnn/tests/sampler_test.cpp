@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "synth/rnn/tests/synthetic.h"
 #include "synth/rnn/trainer.h"
@@ -125,6 +126,38 @@ TEST(Sampler, LineEndsWhenTheAttentionPassesTheLastCharacter) {
     EXPECT_EQ(l.offsets.back()[2], 1.0f);  // the pen lifts at the end
   }
   EXPECT_GT(out[1].offsets.size(), out[0].offsets.size());
+}
+
+// A network that lifts the pen every other point and reads fast: lines often end with the pen
+// put down for a letter after the last one. That stroke is dropped after a final letter and kept
+// after a final '.', and nothing before it changes.
+TEST(Sampler, StrokeBegunPastTheEndIsDroppedAfterALetter) {
+  ModelInfo info = tiny_info();
+  info.alphabet = " abc.";
+  ModelFile model = initial_model(info, 11);
+  for (int j = 0; j < 3; ++j) model.tensors.at("p/win_b").data[size_t(6 + j)] = -1.0f;
+  model.tensors.at("p/out_b").data[0] = 0;  // eos probability about one half
+  const Sampler sampler(model, "<lifting>");
+  SampleOptions keep, trim;
+  keep.trailing_stroke_share = std::numeric_limits<double>::infinity();
+  int trimmed = 0;
+  for (uint64_t seed = 1; seed <= 40; ++seed) {
+    keep.seed = trim.seed = seed;
+    const auto all = sampler.sample({"abcab", "abca."}, keep);
+    const auto cut = sampler.sample({"abcab", "abca."}, trim);
+    ASSERT_LE(cut[0].offsets.size(), all[0].offsets.size());
+    ASSERT_FALSE(cut[0].offsets.empty());
+    EXPECT_EQ(cut[0].offsets.back()[2], 1.0f);
+    for (size_t t = 0; t + 1 < cut[0].offsets.size(); ++t)
+      ASSERT_EQ(cut[0].offsets[t], all[0].offsets[t]) << "seed " << seed << " point " << t;
+    if (cut[0].offsets.size() < all[0].offsets.size()) {
+      ++trimmed;
+      // What went is one stroke: it began with the pen up, after the kept ink's last lift.
+      EXPECT_EQ(all[0].offsets[cut[0].offsets.size() - 1][2], 1.0f);
+    }
+    EXPECT_EQ(cut[1].offsets, all[1].offsets) << "seed " << seed;  // a final '.' is kept
+  }
+  EXPECT_GT(trimmed, 0);
 }
 
 TEST(Sampler, RefusesUnknownCharactersBeforeWork) {
