@@ -3,7 +3,8 @@
 // next to the font engine on the same sentences. Fixed rendering as bench/legibility: black 2 px
 // lines, 40 px line height (3 x-heights), rsvg-convert, `tesseract --psm 13`.
 //   rnn_bench [--model FILE] [--out DIR] [--sentences N] [--biases 0.25,0.75,1.5] [--style S]
-//             [--figures DIR] [--threads 2] [--runs 3] [--runaway-lines 150] [--no-ocr]
+//             [--figures DIR] [--threads 2] [--runs 3] [--runaway-lines 150] [--cer-seeds 1]
+//             [--show-ocr] [--no-ocr]
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -29,13 +30,22 @@ using legibility::kSentences;
 const std::string kLine75 =
     "The quick brown fox jumps over the lazy dog while five boxing wizards jump.";
 
+// The CER over the sentences written with `seeds` seeds from o.seed on: one seed is 15 lines,
+// too few to tell two checkpoints 5 points apart, so comparisons use several.
 double cer_percent(synth::Engine& engine, const std::vector<std::string>& sentences,
-                   synth::Options o, const std::string& dir, const std::string& tag) {
+                   synth::Options o, const std::string& dir, const std::string& tag, int seeds,
+                   bool show) {
   legibility::CerTally tally;
-  const auto lines = engine.write_lines(sentences, o);
-  for (size_t i = 0; i < sentences.size(); ++i) {
-    tally.add(sentences[i],
-              legibility::ocr(lines[i], o.x_height_mm, dir, tag + "-" + std::to_string(i)));
+  const uint64_t first = o.seed;
+  for (int s = 0; s < seeds; ++s) {
+    o.seed = first + uint64_t(s);
+    const auto lines = engine.write_lines(sentences, o);
+    for (size_t i = 0; i < sentences.size(); ++i) {
+      const std::string name = tag + "-" + (s ? std::to_string(s) + "-" : "") + std::to_string(i);
+      const std::string read = legibility::ocr(lines[i], o.x_height_mm, dir, name);
+      if (show) std::cout << "  " << tag << " seed " << o.seed << ": \"" << read << "\"\n";
+      tally.add(sentences[i], read);
+    }
   }
   return tally.percent();
 }
@@ -71,8 +81,8 @@ int main(int argc, char** argv) {
   std::vector<double> biases = {0.25, 0.75, 1.5};
   size_t sentences = 15;
   size_t runaway_lines = 150;
-  int threads = 2, runs = 3;
-  bool do_ocr = true;
+  int threads = 2, runs = 3, cer_seeds = 1;
+  bool do_ocr = true, show_ocr = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -97,12 +107,16 @@ int main(int argc, char** argv) {
       runaway_lines = std::stoul(next());
     else if (a == "--runs")
       runs = std::stoi(next());
+    else if (a == "--cer-seeds")
+      cer_seeds = std::max(1, std::stoi(next()));
+    else if (a == "--show-ocr")
+      show_ocr = true;
     else if (a == "--no-ocr")
       do_ocr = false;
     else {
       std::cerr << "usage: rnn_bench [--model FILE] [--out DIR] [--sentences N] [--biases a,b,c] "
                    "[--style S] [--figures DIR] [--threads T] [--runs R] [--runaway-lines N] "
-                   "[--no-ocr]\n";
+                   "[--cer-seeds N] [--show-ocr] [--no-ocr]\n";
       return 2;
     }
   }
@@ -161,15 +175,17 @@ int main(int argc, char** argv) {
         o.seed = 100;
         o.style = style;
         std::cout << "| rnn | " << b << " | "
-                  << cer_percent(*engine, texts, o, out, "rnn-" + std::to_string(b)) << " % |"
-                  << std::endl;
+                  << cer_percent(*engine, texts, o, out, "rnn-" + std::to_string(b), cer_seeds,
+                                 show_ocr)
+                  << " % |" << std::endl;
       }
 #ifdef RNN_BENCH_HAVE_FONT
       synth::font::FontEngine font;
       synth::Options o;
       o.seed = 100;
-      std::cout << "| font (default style) | 0.75 | " << cer_percent(font, texts, o, out, "font")
-                << " % |" << std::endl;
+      std::cout << "| font (default style) | 0.75 | "
+                << cer_percent(font, texts, o, out, "font", cer_seeds, show_ocr) << " % |"
+                << std::endl;
 #endif
     }
 
