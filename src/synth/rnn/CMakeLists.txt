@@ -11,6 +11,12 @@ target_include_directories(penscript_rnn PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(penscript_rnn PUBLIC penscript_ink penscript_corpus penscript_machine
                                            nlohmann_json::nlohmann_json
                                     PRIVATE ${TORCH_LIBRARIES} Eigen3::Eigen penscript_warnings)
+# The sampler is Eigen arithmetic, some 20x slower unoptimised: in the Debug (test) build it is
+# still compiled with -O2 (sanitizers stay on), so tests and the web UI's Write can use the
+# network as the default engine without minutes per page.
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set_source_files_properties(sampler.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+endif()
 # cmd_train.cpp is compiled only when the network (and so this definition) is in the build.
 target_compile_definitions(penscript_rnn PUBLIC PENSCRIPT_RNN_HAVE_CORPUS)
 
