@@ -20,10 +20,11 @@ if(TARGET penscript_rnn)
   target_link_libraries(penscript_synth PUBLIC penscript_rnn)
 endif()
 
-# The engine used without --engine. It becomes `rnn` once a legible network is shipped (its CER at
-# the default bias within 1.5x the font engine's: bash bench/rnn/run.sh; docs/training.md). Tests
-# that write without --engine (tests/e2e/write_*) then run the network.
-set(PENSCRIPT_DEFAULT_ENGINE "font" CACHE STRING "handwriting engine used without --engine: font or rnn")
+# The engine used without --engine: the network, since its CER at the default bias and style is
+# within 1.5x the font engine's (bash bench/rnn/run.sh; docs/training.md). Tests that write
+# without --engine (tests/e2e/write_*, the server's and browser tests) run the network; `font`
+# remains for builds without libtorch.
+set(PENSCRIPT_DEFAULT_ENGINE "rnn" CACHE STRING "handwriting engine used without --engine: font or rnn")
 set_property(CACHE PENSCRIPT_DEFAULT_ENGINE PROPERTY STRINGS font rnn)
 if(NOT PENSCRIPT_DEFAULT_ENGINE MATCHES "^(font|rnn)$")
   message(FATAL_ERROR "PENSCRIPT_DEFAULT_ENGINE must be font or rnn, not '${PENSCRIPT_DEFAULT_ENGINE}'")

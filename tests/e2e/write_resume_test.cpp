@@ -64,8 +64,10 @@ class WriteResume : public ::testing::Test {
     const int rc = std::system(cmd.c_str());
     return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(log)};
   }
+  // The font engine's page: the fault times below were placed in its job's timeline.
   std::string page_args() const {
-    return " --vm --margin 40 --ink " + (dir_ / "ink.json").string() + " '" + kText + "'";
+    return " --vm --engine font --margin 40 --ink " + (dir_ / "ink.json").string() + " '" + kText +
+           "'";
   }
   fs::path dir_;
   std::string journal_;
