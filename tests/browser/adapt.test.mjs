@@ -101,11 +101,11 @@ test('post-train a style from the Styles page', { timeout: 560000 }, async (t) =
     await page.waitForFunction((r) => /^Saved — use it on the Write page/.test(document.querySelector(r + ' .adapt-out').textContent),
                                row, { timeout: 420000 });
     const texts = await page.evaluate(() => window.adaptTexts);
-    assert.ok(texts.some((s) => /^Step \d+ of 150 · training loss \d+\.\d{3} .* elapsed$/.test(s)),
+    assert.ok(texts.some((s) => /^Step \d+ of 40 · training loss \d+\.\d{3} .* elapsed$/.test(s)),
               'progress was shown: ' + texts.slice(0, 5).join(' | '));
     assert.ok(texts.some((s) => /held-out loss \d+\.\d{3}, best \d+\.\d{3}/.test(s)), 'the held-out loss was shown');
     const bar = await page.$eval(`${row} progress`, (p) => ({ value: p.value, max: p.max, hidden: p.hidden }));
-    assert.deepEqual(bar, { value: 150, max: 150, hidden: false });
+    assert.deepEqual(bar, { value: 40, max: 40, hidden: false });
     assert.match(await page.textContent(`${row} .adapt-out`), /held-out loss \d+\.\d{3} → \d+\.\d{3} nats\/point/);
     assert.equal(await page.isHidden(`${row} .adapt-cancel`), true, 'no Cancel once it is over');
     await page.waitForFunction((r) => /adapted\)/.test(document.querySelector(r + ' .adapt-name').textContent), row);
