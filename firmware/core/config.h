@@ -40,7 +40,12 @@ struct Config {
   AxisConfig axis[kAxisCount];
   PlannerMode planner = PlannerMode::kLookAhead;
   JunctionRule junction = JunctionRule::kDeviation;
-  float junction_deviation = 4.0f;   // steps; GRBL's delta, 0.01 mm is ~3.4 steps at 12 mm lead
+  float junction_deviation = 4.0f;  // steps; GRBL's delta, 0.01 mm is ~3.4 steps at 12 mm lead
+  // Under the jerk rule, where a pure Z move meets pen-down writing (the pen touches or leaves
+  // the paper) the carriage still comes to rest when this is set. Off, that junction is taken at
+  // the jerk like any corner: the steps follow each move exactly either way, so the ink has no
+  // hook; a pen holder with a springy tip may want the stop. The other rules always stop there.
+  bool rest_at_paper = false;
   uint32_t coil_idle_off_ms = 2000;  // coils off after this long at rest (0 = never switch off)
 };
 

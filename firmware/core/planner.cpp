@@ -73,11 +73,15 @@ float Planner::junction_v2(const Block& prev, const Block& next) const {
   if (next.takeup_mask != 0) return 0;  // the take-up runs from rest
   const bool jerk = config_.junction != JunctionRule::kDeviation;
   const bool deviation = config_.junction != JunctionRule::kJerk;
-  // Pen lifts and drops meet the writing at rest: the pen touches and leaves the paper with the
-  // carriage still, so a stroke gets no hook at either end. Under the jerk rule a lift may run
-  // into the travel after it, and the travel into the drop, at the speed the jerk allows: the pen
-  // is in the air there.
-  if (pure_z(prev) != pure_z(next) && !(jerk && pen_clear_junction(prev, next))) return 0;
+  // Where a pure Z move meets an X/Y move. Under the jerk rule a lift runs into the travel after
+  // it, and the travel into the drop, at the speed the jerk allows (the pen is in the air), and so
+  // do the lift and drop at the paper unless rest_at_paper: there X/Y stop (or start) and Z starts
+  // (or stops) within the jerk, the same rate jump as a 90-degree corner in the writing, and the
+  // pen still leaves and meets the paper exactly at the stroke's ends. Other rules stop there.
+  if (pure_z(prev) != pure_z(next) &&
+      !(jerk && (!config_.rest_at_paper || pen_clear_junction(prev, next)))) {
+    return 0;
+  }
   float limit =
       prev.nominal_path_v2 < next.nominal_path_v2 ? prev.nominal_path_v2 : next.nominal_path_v2;
   if (deviation) {

@@ -97,26 +97,41 @@ TEST(Junction, StopAndGoStopsAtEveryJunction) {
   for (uint32_t i = 0; i < 4; ++i) EXPECT_EQ(q.block(i).max_entry_v2, 0.0f) << i;
 }
 
-TEST(Junction, ThePenTouchesAndLeavesThePaperAtRestButMeetsTravelAtSpeed) {
-  Queued q(jerk_config());
+// A stroke's end, its lift, the travel, the drop and the next stroke's start.
+void queue_pen_cycle(Queued& q) {
   q.move(1300, 1000, 1000);  // 0: writing
   q.move(1300, 1000, 700);   // 1: lift (Z toward its switch is up)
   q.move(1600, 1400, 700);   // 2: travel
   q.move(1600, 1400, 1000);  // 3: drop
   q.move(1900, 1400, 1000);  // 4: writing
+}
+
+TEST(Junction, WithRestAtPaperThePenTouchesAndLeavesThePaperAtRestButMeetsTravelAtSpeed) {
+  fw::Config c = jerk_config();
+  c.rest_at_paper = true;
+  Queued q(c);
+  queue_pen_cycle(q);
   EXPECT_EQ(q.block(1).max_entry_v2, 0.0f) << "the writing ends at rest before the lift";
   EXPECT_NEAR(q.entry(2), 300.0, 1.0) << "Z stops and X/Y start: each rate jumps by v";
   EXPECT_NEAR(q.entry(3), 300.0, 1.0) << "X/Y stop and Z starts down";
   EXPECT_EQ(q.block(4).max_entry_v2, 0.0f) << "the pen touches the paper at rest";
 }
 
+// The default: the writing runs into the lift, and the drop into the writing, at the jerk. X
+// stops from +v and Z starts at v: each rate jumps by v, so v is the jerk.
+TEST(Junction, ByDefaultThePenTouchesAndLeavesThePaperAtTheJerk) {
+  Queued q(jerk_config());
+  queue_pen_cycle(q);
+  EXPECT_NEAR(q.entry(1), 300.0, 1.0) << "X stops and Z starts up";
+  EXPECT_NEAR(q.jump(1, kX), 300.0, 1.0);
+  EXPECT_NEAR(q.jump(1, kZ), 300.0, 1.0);
+  EXPECT_NEAR(q.entry(4), 300.0, 1.0) << "Z stops on the paper and X starts";
+}
+
 TEST(Junction, UnderDeviationAllPenMovesMeetAtRest) {
   Queued q(jerk_config(fw::JunctionRule::kDeviation));
-  q.move(1300, 1000, 1000);
-  q.move(1300, 1000, 700);
-  q.move(1600, 1400, 700);
-  q.move(1600, 1400, 1000);
-  for (uint32_t i = 1; i < 4; ++i) EXPECT_EQ(q.block(i).max_entry_v2, 0.0f) << i;
+  queue_pen_cycle(q);
+  for (uint32_t i = 1; i < 5; ++i) EXPECT_EQ(q.block(i).max_entry_v2, 0.0f) << i;
 }
 
 TEST(Junction, ABacklashTakeUpStartsFromRestUnderEveryRule) {
