@@ -35,6 +35,7 @@ fw::Config Profile::firmware_config() const {
   c.junction = firmware.junction;
   c.junction_deviation =
       static_cast<float>(firmware.junction_deviation_mm * axes[0].steps_per_mm());
+  c.rest_at_paper = firmware.rest_at_paper;
   c.coil_idle_off_ms = static_cast<uint32_t>(firmware.coil_idle_off_ms);
   return c;
 }
@@ -111,6 +112,8 @@ Profile parse_profile(const std::string& json_text) {
   if (p.pen.up_z_mm >= p.pen.contact_z_mm) {
     throw ProfileError("profile.pen.up_z_mm must be above (less than) contact_z_mm");
   }
+  p.pen.lift_clearance_mm =
+      number(pen, "lift_clearance_mm", p.pen.lift_clearance_mm, 0, 1000, "profile.pen");
   if (p.pen.down_z_mm > p.axes[2].travel_mm) {
     throw ProfileError("profile.pen.down_z_mm is beyond the Z travel");
   }
@@ -158,6 +161,12 @@ Profile parse_profile(const std::string& json_text) {
   }
   p.firmware.junction_deviation_mm = number(
       fwj, "junction_deviation_mm", p.firmware.junction_deviation_mm, 0, 10, "profile.firmware");
+  if (fwj.contains("rest_at_paper")) {
+    if (!fwj["rest_at_paper"].is_boolean()) {
+      throw ProfileError("profile.firmware.rest_at_paper must be true or false");
+    }
+    p.firmware.rest_at_paper = fwj["rest_at_paper"].get<bool>();
+  }
   p.firmware.coil_idle_off_ms = static_cast<int>(
       number(fwj, "coil_idle_off_ms", p.firmware.coil_idle_off_ms, 0, 3600000, "profile.firmware"));
   return p;
@@ -197,7 +206,8 @@ std::string profile_to_json(const Profile& p) {
               {"pen",
                {{"contact_z_mm", p.pen.contact_z_mm},
                 {"down_z_mm", p.pen.down_z_mm},
-                {"up_z_mm", p.pen.up_z_mm}}},
+                {"up_z_mm", p.pen.up_z_mm},
+                {"lift_clearance_mm", p.pen.lift_clearance_mm}}},
               {"z_compensation",
                {{"screw_x_mm", z.screw_x_mm},
                 {"screw_y_mm", z.screw_y_mm},
@@ -212,6 +222,7 @@ std::string profile_to_json(const Profile& p) {
                  p.firmware.planner == fw::PlannerMode::kLookAhead ? "lookahead" : "stop-and-go"},
                 {"junction", junction_rule_name(p.firmware.junction)},
                 {"junction_deviation_mm", p.firmware.junction_deviation_mm},
+                {"rest_at_paper", p.firmware.rest_at_paper},
                 {"coil_idle_off_ms", p.firmware.coil_idle_off_ms}}}};
   return doc.dump(2);
 }

@@ -34,6 +34,10 @@ struct PenProfile {
   double contact_z_mm = 10.0;  // Z (downward from home) where the tip touches the paper
   double down_z_mm = 10.4;     // Z while writing
   double up_z_mm = 8.0;        // Z while travelling
+  // A lift takes the pen straight up only this far above the paper (and a drop starts this far
+  // above it); the travel between climbs to up_z_mm and back on the way, at a slope that never
+  // makes Z the longest axis, so it costs no travel time (transform.h). 0: lifts go to up_z_mm.
+  double lift_clearance_mm = 0.5;
 };
 
 // The paper's flex correction: extra Z (mm, downward) as a ReLU of the distance from the Z screws.
@@ -49,6 +53,7 @@ struct FirmwareProfile {
   fw::PlannerMode planner = fw::PlannerMode::kLookAhead;
   fw::JunctionRule junction = fw::JunctionRule::kJerk;
   double junction_deviation_mm = 0.01;
+  bool rest_at_paper = false;  // fw::Config::rest_at_paper
   int coil_idle_off_ms = 2000;
 };
 

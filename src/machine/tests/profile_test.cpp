@@ -25,6 +25,22 @@ TEST(Profile, JsonRoundTrip) {
   EXPECT_EQ(q.firmware.planner, p.firmware.planner);
   EXPECT_EQ(q.firmware.junction, p.firmware.junction);
   EXPECT_DOUBLE_EQ(q.axes[2].jerk, p.axes[2].jerk);
+  EXPECT_EQ(q.firmware.rest_at_paper, p.firmware.rest_at_paper);
+  EXPECT_DOUBLE_EQ(q.pen.lift_clearance_mm, p.pen.lift_clearance_mm);
+}
+
+TEST(Profile, RestAtPaperAndLiftClearanceAreReadAndChecked) {
+  machine::Profile p = machine::default_profile();
+  EXPECT_FALSE(p.firmware_config().rest_at_paper);
+  EXPECT_DOUBLE_EQ(p.pen.lift_clearance_mm, 0.5);
+  machine::Profile q = machine::parse_profile(
+      R"({"pen":{"lift_clearance_mm":0},"firmware":{"rest_at_paper":true}})");
+  EXPECT_TRUE(q.firmware_config().rest_at_paper);
+  EXPECT_DOUBLE_EQ(q.pen.lift_clearance_mm, 0.0);
+  EXPECT_THROW(machine::parse_profile(R"({"firmware":{"rest_at_paper":"yes"}})"),
+               machine::ProfileError);
+  EXPECT_THROW(machine::parse_profile(R"({"pen":{"lift_clearance_mm":-1}})"),
+               machine::ProfileError);
 }
 
 TEST(Profile, JerkJunctionRuleReachesTheFirmware) {
