@@ -55,7 +55,10 @@ std::string job_to_gcode(const Job& job, const Profile& profile,
     const std::string x = mm(job.page_x_mm(m)), y = mm(job.page_y_mm(m)), z = mm(job.z_mm(m));
     switch (m.kind) {
       case MoveKind::kTravel:
-        out << "G0 X" << x << " Y" << y << "\n";
+        // A ramped travel climbs and descends on the way (transform.h); a servo pen only lifts.
+        out << "G0 X" << x << " Y" << y;
+        if (!options.servo) out << " Z" << z;
+        out << "\n";
         break;
       case MoveKind::kLower:
         if (options.servo) {

@@ -30,14 +30,22 @@ ink::Ink job_to_ink(const Job& job) {
 }
 
 ink::Ink job_travel(const Job& job) {
+  // One polyline per pen-up travel, from where the pen left the paper to where it comes down (a
+  // ramped travel is several moves). The way from home to the first stroke is not drawn.
   ink::Ink out;
-  bool have = false;
+  bool after_lift = false, in_travel = false;
   ink::Point last;
   for (const Move& m : job.moves) {
     const ink::Point p{job.page_x_mm(m), job.page_y_mm(m), 0};
-    if (m.kind == MoveKind::kTravel && have) out.strokes.push_back({last, p});
+    if (m.kind == MoveKind::kTravel && after_lift) {
+      if (!in_travel) out.strokes.push_back({last});
+      out.strokes.back().push_back(p);
+      in_travel = true;
+    } else {
+      in_travel = false;
+    }
+    if (m.kind == MoveKind::kLift) after_lift = true;
     last = p;
-    have = true;
   }
   return out;
 }

@@ -1,5 +1,6 @@
 #include "transform.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -42,6 +43,14 @@ double Transform::pen_down_z_mm(double page_x_mm, double page_y_mm) const {
   return z;
 }
 
+double Transform::pen_clear_z_mm(double page_x_mm, double page_y_mm) const {
+  const double up = profile_.pen.up_z_mm;
+  if (!ramped()) return up;
+  const double paper =
+      pen_down_z_mm(page_x_mm, page_y_mm) - (profile_.pen.down_z_mm - profile_.pen.contact_z_mm);
+  return std::max(up, paper - profile_.pen.lift_clearance_mm);
+}
+
 void Transform::check(const StepPoint& p, double page_x, double page_y, int stroke) const {
   const int32_t v[3] = {p.x, p.y, p.z};
   const char* names[3] = {"X", "Y", "Z"};
@@ -62,14 +71,39 @@ Job Transform::build_job(const ink::Ink& page) const {
   for (int a = 0; a < 3; ++a) job.steps_per_mm[a] = profile_.axes[a].steps_per_mm();
   job.page_offset_mm[0] = profile_.page_offset_x_mm;
   job.page_offset_mm[1] = profile_.page_offset_y_mm;
-  const int32_t z_up = z_steps(pen_up_z_mm());
-  StepPoint at{0, 0, 0};  // homed
-  auto emit = [&](StepPoint p, MoveKind kind, int stroke, double px, double py) {
-    check(p, px, py, stroke);
+  // Where the pen is, in page mm and Z mm, and in steps: homed at the machine's origin.
+  double px = -profile_.page_offset_x_mm, py = -profile_.page_offset_y_mm, pz = 0;
+  StepPoint at{0, 0, 0};
+  auto emit_mm = [&](double x, double y, double z, MoveKind kind, int stroke) {
+    const StepPoint p{x_steps(x), y_steps(y), z_steps(z)};
+    check(p, x, y, stroke);
+    px = x, py = y, pz = z;
     // A target equal to where the pen already is would be a MOVE that does nothing.
     if (p.x == at.x && p.y == at.y && p.z == at.z && !job.moves.empty()) return;
     job.moves.push_back(Move{p.x, p.y, p.z, kind, stroke});
     at = p;
+  };
+  // Pen-up travel to (x, y) arriving at Z z_end: along the XY line, Z is the highest of the up
+  // height (or the start, if that is higher, as at home), the start's Z climbing by kTravelSlope
+  // per mm, and the end's Z the same backwards: a trapezoid, or a triangle for a short hop.
+  auto travel = [&](double x, double y, double z_end, int stroke) {
+    const double x0 = px, y0 = py, z0 = pz, d = std::hypot(x - x0, y - y0);
+    auto piece = [&](double t, double z) {  // t: mm along the XY line from (x0, y0)
+      emit_mm(x0 + (x - x0) * t / d, y0 + (y - y0) * t / d, z, MoveKind::kTravel, stroke);
+    };
+    const double s = kTravelSlope, top = std::min(profile_.pen.up_z_mm, z0);
+    // A hop too short to change height at the slope goes straight (Z is then the longest axis).
+    if (d > 0 && std::fabs(z_end - z0) < s * d) {
+      const double t1 = (z0 - top) / s, t2 = d - (z_end - top) / s;
+      if (t1 <= t2) {
+        if (t1 > 0) piece(t1, top);
+        if (t2 > t1) piece(t2, top);
+      } else {
+        const double t = (z0 - z_end + s * d) / (2 * s);
+        piece(t, z0 - s * t);
+      }
+    }
+    emit_mm(x, y, z_end, MoveKind::kTravel, stroke);
   };
   int stroke_index = 0;
   for (const ink::Stroke& stroke : page.strokes) {
@@ -82,10 +116,12 @@ Job Transform::build_job(const ink::Ink& page) const {
     }
     const int s = stroke_index++;
     const ink::Point& first = stroke.front();
-    const StepPoint start{x_steps(first.x), y_steps(first.y), 0};
-    emit({start.x, start.y, z_up}, MoveKind::kTravel, s, first.x, first.y);
-    emit({start.x, start.y, z_steps(pen_down_z_mm(first.x, first.y))}, MoveKind::kLower, s, first.x,
-         first.y);
+    if (ramped()) {
+      travel(first.x, first.y, pen_clear_z_mm(first.x, first.y), s);
+    } else {
+      emit_mm(first.x, first.y, pen_up_z_mm(), MoveKind::kTravel, s);
+    }
+    emit_mm(first.x, first.y, pen_down_z_mm(first.x, first.y), MoveKind::kLower, s);
     for (size_t i = 1; i < stroke.size(); ++i) {
       const ink::Point& a = stroke[i - 1];
       const ink::Point& b = stroke[i];
@@ -94,11 +130,11 @@ Job Transform::build_job(const ink::Ink& page) const {
       for (int k = 1; k <= pieces; ++k) {
         const double f = static_cast<double>(k) / pieces;
         const double x = a.x + (b.x - a.x) * f, y = a.y + (b.y - a.y) * f;
-        emit({x_steps(x), y_steps(y), z_steps(pen_down_z_mm(x, y))}, MoveKind::kDraw, s, x, y);
+        emit_mm(x, y, pen_down_z_mm(x, y), MoveKind::kDraw, s);
       }
     }
     const ink::Point& last = stroke.back();
-    emit({at.x, at.y, z_up}, MoveKind::kLift, s, last.x, last.y);
+    emit_mm(last.x, last.y, pen_clear_z_mm(last.x, last.y), MoveKind::kLift, s);
   }
   job.strokes = static_cast<size_t>(stroke_index);
   return job;

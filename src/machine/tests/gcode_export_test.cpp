@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include "machine/transform.h"
 
@@ -31,6 +32,13 @@ size_t count_prefix(const std::vector<std::string>& lines, const std::string& pr
   return n;
 }
 
+const machine::Move& first_of(const machine::Job& job, machine::MoveKind kind) {
+  for (const machine::Move& m : job.moves) {
+    if (m.kind == kind) return m;
+  }
+  throw std::logic_error("no such move");
+}
+
 TEST(GcodeExport, OneLinePerMoveWithFeedsFromTheProfile) {
   machine::Profile p = machine::default_profile();
   machine::Transform t(p);
@@ -44,21 +52,26 @@ TEST(GcodeExport, OneLinePerMoveWithFeedsFromTheProfile) {
   EXPECT_EQ(lines.back(), "M2");
   // 1150 steps/s at 339.65 steps/mm = 203 mm/min.
   EXPECT_EQ(count_prefix(lines, "G1 X"), 2u);
-  const machine::Move& draw = job.moves[2];
-  ASSERT_EQ(draw.kind, machine::MoveKind::kDraw);
+  const machine::Move& draw = first_of(job, machine::MoveKind::kDraw);
   EXPECT_NEAR(job.page_x_mm(draw), 12, 0.002);
   const std::string draw_line = "G1 X" + mm(job.page_x_mm(draw)) + " Y" + mm(job.page_y_mm(draw)) +
                                 " Z" + mm(job.z_mm(draw)) + " F203";
   EXPECT_NE(std::find(lines.begin(), lines.end(), draw_line), lines.end()) << draw_line;
-  EXPECT_EQ(count_prefix(lines, "G0 X"), 2u);
+  size_t travels = 0;
+  for (const machine::Move& m : job.moves) travels += m.kind == machine::MoveKind::kTravel;
+  EXPECT_GT(travels, 2u) << "the 18 mm travel climbs, goes level and comes down";
+  EXPECT_EQ(count_prefix(lines, "G0 X"), travels);
+  // A travel carries its Z: the ramped travel's height changes on the way.
   const machine::Move& travel = job.moves[0];
   EXPECT_NE(std::find(lines.begin(), lines.end(),
-                      "G0 X" + mm(job.page_x_mm(travel)) + " Y" + mm(job.page_y_mm(travel))),
+                      "G0 X" + mm(job.page_x_mm(travel)) + " Y" + mm(job.page_y_mm(travel)) + " Z" +
+                          mm(job.z_mm(travel))),
             lines.end());
   // Pen lowered twice at the down height, lifted twice (plus up at the start).
-  EXPECT_EQ(count_prefix(lines, "G1 Z" + mm(job.z_mm(job.moves[1])) + " F203"), 2u);
+  const machine::Move& lower = first_of(job, machine::MoveKind::kLower);
+  EXPECT_EQ(count_prefix(lines, "G1 Z" + mm(job.z_mm(lower)) + " F203"), 2u);
   EXPECT_EQ(count_prefix(lines, "G0 Z"), 3u);
-  EXPECT_NEAR(job.z_mm(job.moves[1]), 10.4, 0.003);
+  EXPECT_NEAR(job.z_mm(lower), 10.4, 0.003);
 }
 
 TEST(GcodeExport, ServoDialect) {
@@ -74,7 +87,7 @@ TEST(GcodeExport, ServoDialect) {
   EXPECT_EQ(count_prefix(lines, "M3 S30"), 1u);
   EXPECT_EQ(count_prefix(lines, "M5"), 2u);
   EXPECT_EQ(count_prefix(lines, "G1 Z"), 0u);
-  const machine::Move& draw = job.moves[2];
+  const machine::Move& draw = first_of(job, machine::MoveKind::kDraw);
   EXPECT_NE(std::find(lines.begin(), lines.end(),
                       "G1 X" + mm(job.page_x_mm(draw)) + " Y" + mm(job.page_y_mm(draw)) + " F203"),
             lines.end());

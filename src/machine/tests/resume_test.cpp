@@ -106,13 +106,15 @@ TEST(Resume, ALiftInProgressIsFinishedByTheSafeTravelAndNotRedrawn) {
 // For every place the job can stop: the resumed job draws exactly the segments the original had
 // left to draw, in order (nothing skipped, nothing extra), touching down only where the original
 // was on the paper, and it accounts for every original move.
-void check_every_stop(const machine::Job& job, int32_t up) {
-  const Marks whole = marks(job.moves, up);
+// `up`: the safe height for plan_resume; `paper`: Z above which the pen is on the paper (a ramped
+// travel flies below the safe height, above the paper).
+void check_every_stop(const machine::Job& job, int32_t up, int32_t paper) {
+  const Marks whole = marks(job.moves, paper);
   for (size_t first = 0; first <= job.moves.size(); ++first) {
     SCOPED_TRACE("first move not completed: " + std::to_string(first));
     const machine::ResumePlan plan = machine::plan_resume(job, first, up);
-    const Marks resumed = marks(plan.job.moves, up);
-    const Marks rest = marks(job.moves, up, first);
+    const Marks resumed = marks(plan.job.moves, paper);
+    const Marks rest = marks(job.moves, paper, first);
     EXPECT_EQ(resumed.segments, rest.segments);
     for (const auto& t : resumed.touches) {
       bool on_paper = false;  // a touch-down of the original, or a point it drew through at that Z
@@ -121,14 +123,14 @@ void check_every_stop(const machine::Job& job, int32_t up) {
     }
     EXPECT_LE(resumed.touches.size(), whole.touches.size() + 1);
     if (!plan.job.moves.empty()) {
-      EXPECT_LE(plan.job.moves[0].z, up) << "the first move is pen-up";
+      EXPECT_LE(plan.job.moves[0].z, paper) << "the first move is pen-up";
     }
     EXPECT_EQ(plan.original_done(plan.job.moves.size()), job.moves.size());
   }
 }
 
 TEST(Resume, EveryStopOfAHandMadeJob) {
-  check_every_stop(hand_made_job(), kUp);
+  check_every_stop(hand_made_job(), kUp, kUp);
 }
 
 TEST(Resume, EveryStopOfATransformedPage) {
@@ -141,7 +143,7 @@ TEST(Resume, EveryStopOfATransformedPage) {
   const machine::Job job = t.build_job(page);
   ASSERT_GT(job.moves.size(), 10u);
   const int32_t up = t.z_steps(profile.pen.up_z_mm);
-  check_every_stop(job, up);
+  check_every_stop(job, up, t.z_steps(profile.pen.contact_z_mm) - 1);
 }
 
 }  // namespace

@@ -46,8 +46,14 @@ TEST(Transform, ZCompensationIsTheReluAtChosenPoints) {
   EXPECT_DOUBLE_EQ(off.pen_down_z_mm(100, 100), 10.4);
 }
 
+machine::TransformOptions flat_lifts() {
+  machine::TransformOptions o;
+  o.ramp_travel = false;
+  return o;
+}
+
 TEST(Transform, StrokesBecomeTravelLowerDrawLift) {
-  machine::Transform t(paper_machine());
+  machine::Transform t(paper_machine(), flat_lifts());
   ink::Ink page;
   page.strokes = {{{10, 20, 0}, {11, 20, 0}}, {{30, 20, 0}}};
   machine::Job job = t.build_job(page);
@@ -67,6 +73,61 @@ TEST(Transform, StrokesBecomeTravelLowerDrawLift) {
   machine::JobSummary s = job.summary();
   EXPECT_NEAR(s.pen_down_mm, 1.0, 0.01);
   EXPECT_NEAR(s.travel_mm, std::hypot(16, 25) + 19, 0.01);
+}
+
+// Ramped travel (the default): a lift goes only lift_clearance_mm above the paper, the travel
+// climbs to the up height and comes down again at no more than kTravelSlope, and a short hop
+// between letters stays low.
+TEST(Transform, RampedTravelLiftsOnlyToTheClearanceAndClimbsOnTheWay) {
+  const machine::Profile p = paper_machine();  // contact 10.0, down 10.4, up 8.0, clearance 0.5
+  machine::Transform t(p);
+  ink::Ink page;
+  // Machine X 16..36, Y 25: inside the dead zones, so the paper is at 10.0 everywhere here.
+  page.strokes = {{{10, 20, 0}, {11, 20, 0}}, {{30, 20, 0}, {31, 20, 0}}, {{32, 20, 0}}};
+  const machine::Job job = t.build_job(page);
+  std::vector<MoveKind> kinds;
+  for (const auto& m : job.moves) kinds.push_back(m.kind);
+  const std::vector<MoveKind> expected = {
+      MoveKind::kTravel, MoveKind::kTravel, MoveKind::kLower,  MoveKind::kDraw,    // from home
+      MoveKind::kLift,   MoveKind::kTravel, MoveKind::kTravel, MoveKind::kTravel,  // 19 mm
+      MoveKind::kLower,  MoveKind::kDraw,   MoveKind::kLift,   MoveKind::kTravel,  // 1 mm hop
+      MoveKind::kTravel, MoveKind::kLower,  MoveKind::kLift};
+  ASSERT_EQ(kinds, expected);
+  const int32_t clear = t.z_steps(9.5), up = t.z_steps(8.0);
+  EXPECT_EQ(job.moves[4].z, clear) << "the lift stops 0.5 mm above the paper";
+  EXPECT_EQ(job.moves[4].x, job.moves[3].x) << "and moves Z only";
+  // The 19 mm travel: up to 8.0 over the first 3 mm, level, down to 9.5 over the last 3 mm.
+  EXPECT_EQ(job.moves[5].z, up);
+  EXPECT_EQ(job.moves[5].x, t.x_steps(14));
+  EXPECT_EQ(job.moves[6].z, up);
+  EXPECT_EQ(job.moves[6].x, t.x_steps(27));
+  EXPECT_EQ(job.moves[7].z, clear);
+  EXPECT_EQ(job.moves[7].x, t.x_steps(30));
+  // The 1 mm hop: a triangle whose peak is 0.25 mm higher, half way.
+  EXPECT_EQ(job.moves[11].z, t.z_steps(9.25));
+  EXPECT_EQ(job.moves[11].x, t.x_steps(31.5));
+  EXPECT_EQ(job.moves[12].z, clear);
+  // On every travel Z moves no more steps than the longer of X and Y: the climb costs no time.
+  for (size_t i = 5; i < job.moves.size(); ++i) {
+    if (job.moves[i].kind != MoveKind::kTravel) continue;
+    const machine::Move &a = job.moves[i - 1], &b = job.moves[i];
+    EXPECT_LE(std::abs(b.z - a.z), std::max(std::abs(b.x - a.x), std::abs(b.y - a.y)) + 1) << i;
+  }
+}
+
+TEST(Transform, RampedClearanceFollowsTheFlexCompensation) {
+  machine::Transform t(paper_machine());
+  // Machine (106, 105): the paper lies 0.444 mm lower there, so the lift stops lower too.
+  EXPECT_NEAR(t.pen_clear_z_mm(100, 100), 10.0 + 0.444 - 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(t.pen_clear_z_mm(10, 20), 9.5);
+  // Never higher than the up height, nor with ramping off or no clearance.
+  machine::Profile p = paper_machine();
+  p.pen.up_z_mm = 9.8;
+  EXPECT_DOUBLE_EQ(machine::Transform(p).pen_clear_z_mm(10, 20), 9.8);
+  EXPECT_DOUBLE_EQ(machine::Transform(paper_machine(), flat_lifts()).pen_clear_z_mm(10, 20), 8.0);
+  p = paper_machine();
+  p.pen.lift_clearance_mm = 0;
+  EXPECT_DOUBLE_EQ(machine::Transform(p).pen_clear_z_mm(10, 20), 8.0);
 }
 
 TEST(Transform, LongSegmentsAreCutSoZFollowsThePen) {
