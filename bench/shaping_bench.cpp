@@ -30,11 +30,17 @@ json run_shaping(const machine::Profile& profile, const ShapingBenchOptions& opt
   struct Variant {
     std::string name, shaping;
     const machine::Profile* profile;
+    bool ramp;  // machine::TransformOptions::ramp_travel
   };
-  const Variant variants[] = {
-      {"none", "none", &profile},   {"simplify", "simplify", &profile},
-      {"order", "order", &profile}, {"simplify+order", "all", &profile},
-      {"low lift", "none", &low},   {"simplify+order+low lift", "all", &low}};
+  // The last is what `penscript write` does by default.
+  const Variant variants[] = {{"none", "none", &profile, false},
+                              {"simplify", "simplify", &profile, false},
+                              {"order", "order", &profile, false},
+                              {"simplify+order", "all", &profile, false},
+                              {"low lift", "none", &low, false},
+                              {"simplify+order+low lift", "all", &low, false},
+                              {"ramped travel", "none", &profile, true},
+                              {"simplify+order+ramped travel", "all", &profile, true}};
   json j;
   j["benchmark"] = "shaping";
   j["low_lift_up_z_mm"] = low.pen.up_z_mm;
@@ -42,22 +48,25 @@ json run_shaping(const machine::Profile& profile, const ShapingBenchOptions& opt
   for (const Variant& v : variants) {
     const Shaping s = shaping_from_name(v.shaping, *v.profile);
     const ink::Ink shaped_page = apply_shaping(page, s, {}, pitch);
-    const PageTiming t = time_page(shaped_page, *v.profile);
+    machine::TransformOptions to;
+    to.ramp_travel = v.ramp;
+    const PageTiming t = time_page(shaped_page, *v.profile, {}, to);
     // The paper's stop-and-go on the same shaped job, for the first and the last variant: the
     // speed-up that shaping leaves to the planner (both get the same job).
     const bool with_stop = &v == &variants[0] || &v == &variants[std::size(variants) - 1];
     machine::Profile stop_profile = *v.profile;
     stop_profile.firmware.planner = fw::PlannerMode::kStopAndGo;
-    const double stop_s = with_stop ? time_page(shaped_page, stop_profile).time_s : 0;
+    const double stop_s = with_stop ? time_page(shaped_page, stop_profile, {}, to).time_s : 0;
     const ink::Ink shaped_lines = apply_shaping(ten.ink, s, ten.stroke_line, pitch);
     VmRunOptions comp;
     comp.compensate_backlash = true;
-    const machine::Job job = machine::Transform(*v.profile).build_job(shaped_lines);
+    const machine::Job job = machine::Transform(*v.profile, to).build_job(shaped_lines);
     const VmRun run = run_on_vm(job, *v.profile, comp);
     const ink::DeviationReport d = ink::measure_deviation(ten.ink, run.trace);
     if (v.name == "none") base_time = t.time_s;
     json row = {{"name", v.name},
                 {"pen_up_z_mm", v.profile->pen.up_z_mm},
+                {"ramp_travel", v.ramp},
                 {"page_time_s", t.time_s},
                 {"page_time_ratio", base_time > 0 ? t.time_s / base_time : 1},
                 {"lower_bound_s", t.lower_bound_s},

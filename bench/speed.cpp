@@ -105,8 +105,8 @@ bool rate_jumps_within_jerk(const vm::JunctionStats& s, const machine::Profile& 
 }
 
 PageTiming time_page(const ink::Ink& page, const machine::Profile& profile,
-                     const VmRunOptions& options) {
-  const machine::Job job = machine::Transform(profile).build_job(page);
+                     const VmRunOptions& options, const machine::TransformOptions& transform) {
+  const machine::Job job = machine::Transform(profile, transform).build_job(page);
   const VmRun run = run_on_vm(job, profile, options);
   PageTiming t;
   t.time_s = run.job_time_s;
@@ -141,12 +141,22 @@ json run_speed(const machine::Profile& profile, const SpeedOptions& options) {
 
   std::unique_ptr<synth::Engine> engine = synth::make_engine(options.engine);
   const std::string& text = options.tiny ? tiny_text() : page_text();
-  ink::Ink page = write_a5_page(*engine, text, options.synth);
-  page = apply_shaping(page, options.shaping, {}, line_pitch_mm(options.synth));
+  const ink::Ink written = write_a5_page(*engine, text, options.synth);
+  const ink::Ink page = apply_shaping(written, options.shaping, {}, line_pitch_mm(options.synth));
   VmRunOptions vo;
   vo.compensate_backlash = options.compensate_backlash;
-  const PageTiming look = time_page(page, with_planner(profile, fw::PlannerMode::kLookAhead), vo);
-  const PageTiming stop = time_page(page, with_planner(profile, fw::PlannerMode::kStopAndGo), vo);
+  machine::TransformOptions to;
+  to.ramp_travel = options.ramp_travel;
+  const PageTiming look =
+      time_page(page, with_planner(profile, fw::PlannerMode::kLookAhead), vo, to);
+  const PageTiming stop =
+      time_page(page, with_planner(profile, fw::PlannerMode::kStopAndGo), vo, to);
+  // The paper's machine on the same text: no shaping, every lift straight to the up height,
+  // stop-and-go. The 2x target is against this.
+  machine::TransformOptions flat;
+  flat.ramp_travel = false;
+  const PageTiming paper =
+      time_page(written, with_planner(profile, fw::PlannerMode::kStopAndGo), vo, flat);
 
   j["engine"] = options.engine;
   j["shaping"] = shaping_name(options.shaping);
@@ -157,6 +167,9 @@ json run_speed(const machine::Profile& profile, const SpeedOptions& options) {
                {"travel_mm", look.travel_mm}};
   j["page_time_s"] = look.time_s;
   j["stop_and_go_page_time_s"] = stop.time_s;
+  j["paper_page_time_s"] = paper.time_s;
+  j["speedup_vs_paper"] = look.time_s > 0 ? paper.time_s / look.time_s : 0;
+  j["ramp_travel"] = options.ramp_travel;
   j["lower_bound_s"] = look.lower_bound_s;
   j["rest_to_rest_estimate_s"] = look.estimate_s;
   j["speedup_vs_stop_and_go"] = look.time_s > 0 ? stop.time_s / look.time_s : 0;
@@ -177,7 +190,7 @@ json run_speed(const machine::Profile& profile, const SpeedOptions& options) {
   j["stop_and_go_junctions_at_rest"] = stop.junctions.at_rest;
   j["underruns"] = look.underruns;
   j["stop_and_go_underruns"] = stop.underruns;
-  j["targets"] = {{"speedup_ge_2", stop.time_s >= 2 * look.time_s},
+  j["targets"] = {{"speedup_ge_2", paper.time_s >= 2 * look.time_s},
                   {"within_1.5_of_lower_bound", look.time_s <= 1.5 * look.lower_bound_s},
                   {"underruns_zero", look.underruns == 0},
                   {"rate_jumps_within_jerk", rate_jumps_within_jerk(look.junctions, profile)}};
@@ -185,6 +198,7 @@ json run_speed(const machine::Profile& profile, const SpeedOptions& options) {
     const std::string path = options.out_dir + "/bench-speed-page-time.svg";
     write_text_file(path, bars_svg({{"look-ahead", look.time_s},
                                     {"stop-and-go", stop.time_s},
+                                    {"the paper's", paper.time_s},
                                     {"lower bound", look.lower_bound_s}},
                                    "A5 page time (simulated machine seconds)"));
     j["svg"] = path;

@@ -7,6 +7,7 @@
 
 #include "ink/ink.h"
 #include "machine/profile.h"
+#include "machine/transform.h"
 #include "shaping.h"
 #include "synth/engine.h"
 #include "vm_run.h"
@@ -19,6 +20,7 @@ struct SpeedOptions {
   bool tiny = false;  // one short line instead of the A5 page (the smoke test)
   Shaping shaping;
   bool compensate_backlash = false;  // both planners' page runs take up the profile's backlash
+  bool ramp_travel = true;           // machine::TransformOptions::ramp_travel for both planners
   std::string out_dir;
 };
 
@@ -37,7 +39,8 @@ struct PageTiming {
   ink::Ink trace;
 };
 PageTiming time_page(const ink::Ink& page, const machine::Profile& profile,
-                     const VmRunOptions& options = {});
+                     const VmRunOptions& options = {},
+                     const machine::TransformOptions& transform = {});
 
 // The junctions of a run as JSON: how many were taken at rest and why, by turn angle, and the
 // largest change of each axis's rate at any of them (steps/s).

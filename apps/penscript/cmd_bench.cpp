@@ -35,6 +35,7 @@ struct BenchArgs {
   double pen_up_z = -1;              // < 0: the profile's pen.up_z_mm
   int pages = 20;                    // long: pages of the document
   bool compensate_backlash = false;  // speed: the firmware takes up the profile's backlash
+  bool no_ramp = false;              // speed: every lift straight to the up height
 };
 
 void make_dir(const std::string& dir) {
@@ -77,6 +78,10 @@ void print_summary(const std::string& which, const nlohmann::json& j) {
         num("max_speed_mm_min"), num("profile_max_speed_mm_min"), num("page_time_s"),
         num("stop_and_go_page_time_s"), num("speedup_vs_stop_and_go"), num("lower_bound_s"),
         num("ratio_to_lower_bound"), j["underruns"].get<int>());
+    std::printf(
+        "the paper's machine on the same text (unshaped, full lifts, stop-and-go): %.0f s, "
+        "%.2fx the look-ahead page's time\n",
+        num("paper_page_time_s"), num("speedup_vs_paper"));
     const nlohmann::json& jn = j["junctions"];
     std::printf(
         "junctions (%s rule): %d, %d at rest (%d pen touches/leaves paper, %d lift/drop to "
@@ -190,6 +195,7 @@ int run_bench(const BenchArgs& a) {
     o.tiny = a.tiny;
     o.shaping = bench::shaping_from_name(a.shaping, profile);
     o.compensate_backlash = a.compensate_backlash;
+    o.ramp_travel = !a.no_ramp;
     o.out_dir = a.out_dir;
     j = bench::run_speed(profile, o);
   } else if (a.which == "synth") {
@@ -296,6 +302,8 @@ const app::CommandRegistration kBench{app::Command{
       sub.add_flag("--tiny", a->tiny, "one short line instead of a page (a quick check)");
       sub.add_flag("--compensate-backlash", a->compensate_backlash,
                    "speed: the firmware takes up the profile's backlash on the page runs");
+      sub.add_flag("--no-ramp", a->no_ramp,
+                   "speed: every lift goes straight to the up height (no ramped travel)");
       return [a] { return run_bench(*a); };
     }}};
 

@@ -50,9 +50,11 @@ TEST(VmRun, LookAheadIsNoSlowerThanStopAndGoAndAboveTheBound) {
 
 // A line of real handwriting on the VM, timed with `junction` as the planner's rule.
 bench::PageTiming handwriting_line(fw::JunctionRule junction, double deviation_mm,
-                                   fw::PlannerMode planner = fw::PlannerMode::kLookAhead) {
+                                   fw::PlannerMode planner = fw::PlannerMode::kLookAhead,
+                                   bool rest_at_paper = false) {
   machine::Profile p = machine::default_profile();
   p.firmware.planner = planner;
+  p.firmware.rest_at_paper = rest_at_paper;
   p.firmware.junction = junction;
   p.firmware.junction_deviation_mm = deviation_mm;
   for (auto& a : p.axes) a.jerk = 300;
@@ -70,8 +72,17 @@ TEST(VmRun, NoJunctionOfAHandwritingLineExceedsTheJerk) {
   EXPECT_GT(bench::max_rate_jump(j), 250.0) << "the rule lets junctions run close to the limit";
   EXPECT_GT(j.junctions - j.at_rest, j.junctions / 2) << "most junctions are taken at speed";
   EXPECT_EQ(j.rest_pen_up, 0u) << "lifts run into the travel, travel into the drop";
-  EXPECT_GT(j.rest_pen, 0u) << "the pen still touches and leaves the paper at rest";
+  EXPECT_EQ(j.rest_pen, 0u) << "the pen touches and leaves the paper at the jerk too";
+  EXPECT_EQ(j.at_rest, 0u);
   EXPECT_EQ(t.underruns, 0u);
+}
+
+TEST(VmRun, WithRestAtPaperTheCarriageStopsWhereThePenMeetsThePaper) {
+  const bench::PageTiming t =
+      handwriting_line(fw::JunctionRule::kJerk, 0.01, fw::PlannerMode::kLookAhead, true);
+  EXPECT_GT(t.junctions.rest_pen, 0u);
+  EXPECT_EQ(t.junctions.at_rest, t.junctions.rest_pen) << "and nowhere else";
+  EXPECT_TRUE(bench::rate_jumps_within_jerk(t.junctions, machine::default_profile()));
 }
 
 TEST(VmRun, TheMeterSeesALooserRuleJumpPastTheJerk) {
