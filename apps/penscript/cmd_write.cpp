@@ -329,12 +329,24 @@ int stream_pages(const WriteArgs& a, const machine::Profile& profile, std::vecto
       code = r.outcome == link::StreamResult::Outcome::kCancelled ? 130 : 3;
       end_state = journal_state(r.outcome);
       end_message = r.message;
-      if (jr.journal) {
+      // Every move ran (the fault came during the closing home check, or before the last DONE was
+      // confirmed): the page is on paper, and a resume would have nothing of it to redo.
+      const bool page_complete = done == total;
+      if (page_complete) {
+        std::fprintf(stderr, "page %zu/%zu: every move was done: the page is complete\n", i + 1,
+                     pages);
+      }
+      if (page_complete && k + 1 == jobs.size()) {
+        end_state = journal::kDone;  // the exit code stays 3: the machine reset or went away
+        end_message = "every move done, then: " + r.message;
+      } else if (jr.journal) {
+        const std::string from = page_complete ? "page " + std::to_string(jobs[k + 1].page + 1)
+                                               : "move " + std::to_string(done + 1);
         std::fprintf(stderr,
                      "job %lld is in the journal (%s): `penscript write --resume %lld` and the "
-                     "same --port or --vm homes the machine and continues from move %zu\n",
+                     "same --port or --vm homes the machine and continues from %s\n",
                      static_cast<long long>(jr.id), jr.journal->path().c_str(),
-                     static_cast<long long>(jr.id), done + 1);
+                     static_cast<long long>(jr.id), from.c_str());
       }
     }
 #ifdef PENSCRIPT_WRITE_HAS_VM

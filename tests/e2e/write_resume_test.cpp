@@ -232,6 +232,29 @@ TEST_F(WriteResume, AProfileChangeSinceTheJobIsRefused) {
   EXPECT_EQ(j.job(1)->state, journal::kDiscarded);
 }
 
+// A reset after the last move, while the closing home check runs (the font page's moves end at
+// about 355 s of simulated time, its home check at about 430 s): the page is on paper, so the job
+// is journaled done and there is nothing to resume, though the write still ends with the reset's
+// exit code (the check was not made).
+TEST_F(WriteResume, AResetDuringTheClosingHomeCheckLeavesTheJobDone) {
+  const CommandRun run =
+      write("--vm-speed 1000 --vm-faults reset-at=395" + page_args(), "write.txt");
+  EXPECT_EQ(run.rc, 3) << run.output;
+  EXPECT_NE(run.output.find("every move was done: the page is complete"), std::string::npos)
+      << run.output;
+  EXPECT_EQ(run.output.find("--resume"), std::string::npos) << run.output;
+  {
+    journal::Journal j(journal_);
+    const auto e = j.job(1);
+    ASSERT_TRUE(e.has_value());
+    EXPECT_EQ(e->state, journal::kDone) << e->message;
+    EXPECT_EQ(e->moves_done(), e->moves_total());
+  }
+  const CommandRun again = write("--resume --vm", "resume.txt");
+  EXPECT_NE(again.rc, 0);
+  EXPECT_NE(again.output.find("nothing to resume"), std::string::npos) << again.output;
+}
+
 // With the virtual machine's fault injection (docs/vm.md): the firmware resets, or the cable is
 // pulled, in the middle of the job. The write stops with a clear message and the job journaled as
 // interrupted; `--resume` homes and completes it; the two traces together are the fault-free
