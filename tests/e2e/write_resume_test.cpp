@@ -64,10 +64,11 @@ class WriteResume : public ::testing::Test {
     const int rc = std::system(cmd.c_str());
     return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(log)};
   }
-  // The font engine's page: the fault times below were placed in its job's timeline.
-  std::string page_args() const {
-    return " --vm --engine font --margin 40 --ink " + (dir_ / "ink.json").string() + " '" + kText +
-           "'";
+  // The page as laid out by `engine`; the tests without an engine parameter use the font engine,
+  // which lays out the line fastest.
+  std::string page_args(const std::string& engine = "font") const {
+    return " --vm --engine " + engine + " --margin 40 --ink " + (dir_ / "ink.json").string() +
+           " '" + kText + "'";
   }
   fs::path dir_;
   std::string journal_;
@@ -85,6 +86,25 @@ double strays(const ink::Stroke& piece, const ink::Stroke& stroke) {
   for (const ink::Point& p : piece)
     worst = std::max(worst, ink::point_to_polyline_mm(p.x, p.y, stroke));
   return worst;
+}
+
+// Where a resume from `first` (moves completed) puts ink first: the stroke of the first pen-down
+// move it sends (a travel or a lift not completed draws nothing: machine/resume.h) and the point,
+// page mm, where that ink begins (a draw is redone from its start; a lowering draws where it is).
+// stroke is -1 when no pen-down move is left.
+struct ResumeStart {
+  int stroke = -1;
+  double x_mm = 0, y_mm = 0;
+};
+
+ResumeStart resume_start(const machine::Job& job, size_t first) {
+  for (size_t k = first; k < job.moves.size(); ++k) {
+    const machine::Move& m = job.moves[k];
+    if (m.kind != machine::MoveKind::kLower && m.kind != machine::MoveKind::kDraw) continue;
+    const machine::Move& at = m.kind == machine::MoveKind::kDraw && k > 0 ? job.moves[k - 1] : m;
+    return {m.stroke, job.page_x_mm(at), job.page_y_mm(at)};
+  }
+  return {};
 }
 
 struct Comparison {
@@ -187,7 +207,9 @@ TEST_F(WriteResume, AfterTheHostIsKilledMidJobTheResumeDrawsTheRest) {
     EXPECT_EQ(e->state, journal::kRunning) << "a killed process records nothing more";
     first = e->pages[0].done;
     ASSERT_LT(first, e->pages[0].total);
-    from_stroke = j.page_job(1, 0).moves[first].stroke;
+    // Not moves[first].stroke: a lift not completed is skipped, the resume draws the next stroke.
+    from_stroke = resume_start(j.page_job(1, 0), first).stroke;
+    ASSERT_GE(from_stroke, 0);
   }
   const CommandRun resumed = write(
       "--resume --vm --vm-speed 1000 --trace " + (dir_ / "trace2.json").string(), "resume.txt");
@@ -255,62 +277,158 @@ TEST_F(WriteResume, AResetDuringTheClosingHomeCheckLeavesTheJobDone) {
   EXPECT_NE(again.output.find("nothing to resume"), std::string::npos) << again.output;
 }
 
+// Checks `pieces` against the intended strokes [from, from + pieces.size()), one piece per stroke
+// in order: every piece must lie on its stroke, and cover all of it except where `open_first` or
+// `open_last` says that piece was cut short by the fault (its stroke's other part is in the other
+// run's trace, checked by the caller).
+void check_run(const ink::Ink& intended, const std::vector<ink::Stroke>& pieces, size_t from,
+               bool open_first, bool open_last, const std::string& run, Comparison& c) {
+  const double tol = tolerance();
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    const size_t i = from + k;
+    if (i >= intended.strokes.size()) {
+      ++c.doubled;
+      c.detail += run + " piece " + std::to_string(k) + " beyond the last stroke; ";
+      continue;
+    }
+    const ink::Stroke& want = intended.strokes[i];
+    if (strays(pieces[k], want) > tol) {
+      ++c.lost;
+      c.detail += run + " piece " + std::to_string(k) + " strays " +
+                  std::to_string(strays(pieces[k], want)) + " mm from stroke " + std::to_string(i) +
+                  "; ";
+      continue;
+    }
+    const bool open = (open_first && k == 0) || (open_last && k + 1 == pieces.size());
+    if (!open && strays(want, pieces[k]) > tol) {
+      ++c.lost;
+      c.detail += "stroke " + std::to_string(i) + " only partly drawn by the " + run + "; ";
+    }
+  }
+}
+
 // With the virtual machine's fault injection (docs/vm.md): the firmware resets, or the cable is
 // pulled, in the middle of the job. The write stops with a clear message and the job journaled as
-// interrupted; `--resume` homes and completes it; the two traces together are the fault-free
-// trace, stroke by stroke: every stroke once, in order, one of them in two pieces where it was
-// interrupted.
-class WriteResumeFault : public WriteResume, public ::testing::WithParamInterface<const char*> {};
+// interrupted; `--resume` homes and completes it. The two traces together are the intended
+// drawing, stroke by stroke: the first run's pieces are strokes 0..n1-1, the resume's pieces are
+// strokes s2.. where s2 is the stroke of the first ink the resume plan draws (from the journal's
+// first move not completed), and s2 is n1 (the fault came between strokes) or n1 - 1 (it came
+// inside a stroke, which the two runs share: it is split once, and together they cover it).
+//
+// Why from the journal and not by guessing where each piece goes: what the resume redoes is the
+// moves from the journal's first not completed, and that can be more than the move in progress (a
+// reset throws away the firmware's unsent output, and with it the DONE of a move that had just
+// ended: measured, the pen a move ahead of the journal at reset-at=197 and 279 on the rnn page). So
+// the resume's first piece can retrace the end of a stroke the first run finished, or dot a dot
+// again. Both are the documented overlap, and a match that expected one piece per stroke took that
+// retrace for the next stroke and counted every later piece as misplaced.
+//
+// Against the intended ink, not a fault-free run's trace: within the same tolerance of the intended
+// strokes is the stricter check, and it saves a third run and matching against the trace's dense
+// points (about 100 s per test in the Debug+ASan build).
+struct EngineFault {
+  const char* engine;
+  const char* fault;
+};
 
-TEST_P(WriteResumeFault, StopsThenResumesToTheFaultFreeDrawing) {
+void PrintTo(const EngineFault& p, std::ostream* os) {
+  *os << "--engine " << p.engine << " --vm-faults " << p.fault;
+}
+
+class WriteResumeFault : public WriteResume, public ::testing::WithParamInterface<EngineFault> {};
+
+TEST_P(WriteResumeFault, StopsThenResumesToTheIntendedDrawing) {
+  const std::string engine = GetParam().engine, fault = GetParam().fault;
   const std::string speed = " --vm-speed 1000 ";
-  const CommandRun clean =
-      write(speed + "--trace " + (dir_ / "clean.json").string() + page_args(), "clean.txt");
-  ASSERT_EQ(clean.rc, 0) << clean.output;
-  const ink::Ink reference = ink::load_json((dir_ / "clean.json").string());
-
-  // Times are simulated seconds from the VM's start: homing and the link's resync take the first
-  // couple of minutes (a reset at 120 s came before the first move was done), the job about six
-  // and a half, so both faults come in the middle of the writing.
-  const CommandRun faulty = write(speed + "--vm-faults " + GetParam() + " --trace " +
-                                      (dir_ / "part1.json").string() + page_args(),
+  const CommandRun faulty = write(speed + "--vm-faults " + fault + " --trace " +
+                                      (dir_ / "part1.json").string() + page_args(engine),
                                   "faulty.txt");
   EXPECT_EQ(faulty.rc, 3) << faulty.output;
   EXPECT_NE(faulty.output.find("stopped after move"), std::string::npos) << faulty.output;
-  EXPECT_NE(faulty.output.find("penscript write --resume 2"), std::string::npos) << faulty.output;
+  EXPECT_NE(faulty.output.find("penscript write --resume 1"), std::string::npos) << faulty.output;
+  size_t first = 0;
+  ResumeStart start;
   {
     journal::Journal j(journal_);
-    const auto e = j.job(2);
+    const auto e = j.job(1);
     ASSERT_TRUE(e.has_value());
     EXPECT_EQ(e->state, journal::kInterrupted) << e->message;
-    EXPECT_GT(e->moves_done(), 0u);
-    EXPECT_LT(e->moves_done(), e->moves_total());
+    first = e->pages[0].done;
+    ASSERT_GT(first, 0u) << "the fault came before the first move was done: " << faulty.output;
+    ASSERT_LT(first, e->pages[0].total) << "the fault came after the last move: " << faulty.output;
+    start = resume_start(j.page_job(1, 0), first);
+    ASSERT_GE(start.stroke, 0);
   }
+  const size_t resume_stroke = static_cast<size_t>(start.stroke);
   const CommandRun resumed =
       write(speed + "--resume --vm --trace " + (dir_ / "part2.json").string(), "resumed.txt");
   ASSERT_EQ(resumed.rc, 0) << resumed.output;
-  EXPECT_NE(resumed.output.find("resuming job 2 (interrupted"), std::string::npos)
+  EXPECT_NE(resumed.output.find("resuming job 1 (interrupted"), std::string::npos)
+      << resumed.output;
+  EXPECT_NE(resumed.output.find("continuing at move " + std::to_string(first + 1)),
+            std::string::npos)
       << resumed.output;
   journal::Journal j(journal_);
-  EXPECT_EQ(j.job(2)->state, journal::kDone);
+  EXPECT_EQ(j.job(1)->state, journal::kDone);
 
-  std::vector<ink::Stroke> pieces = ink::load_json((dir_ / "part1.json").string()).strokes;
-  const std::vector<ink::Stroke> rest = ink::load_json((dir_ / "part2.json").string()).strokes;
-  pieces.insert(pieces.end(), rest.begin(), rest.end());
-  const Comparison c = compare(reference, pieces, 0, /*partial=*/false);
+  const ink::Ink intended = ink::load_json((dir_ / "ink.json").string());
+  const std::vector<ink::Stroke> part1 = ink::load_json((dir_ / "part1.json").string()).strokes;
+  const std::vector<ink::Stroke> part2 = ink::load_json((dir_ / "part2.json").string()).strokes;
+  const size_t n1 = part1.size(), total = intended.strokes.size();
+  ASSERT_FALSE(part2.empty()) << resumed.output;
+  // The resume's first ink starts where the journal's first move not completed does.
+  EXPECT_LE(std::hypot(part2[0][0].x - start.x_mm, part2[0][0].y - start.y_mm), tolerance())
+      << "the resume began drawing at (" << part2[0][0].x << ", " << part2[0][0].y
+      << ") mm, its first move not completed starts at (" << start.x_mm << ", " << start.y_mm
+      << ")";
+
+  Comparison c;
+  const bool split = resume_stroke + 1 == n1;
+  if (resume_stroke > n1) {
+    c.lost += resume_stroke - n1;
+    c.detail += "strokes " + std::to_string(n1) + ".." + std::to_string(resume_stroke - 1) +
+                " drawn by neither run; ";
+  } else if (resume_stroke + 1 < n1) {
+    c.doubled += n1 - 1 - resume_stroke;
+    c.detail += "the resume redraws from stroke " + std::to_string(resume_stroke) +
+                ", the first run had drawn " + std::to_string(n1) + "; ";
+  }
+  if (part2.size() != total - std::min(resume_stroke, total)) {
+    c.detail += "the resume drew " + std::to_string(part2.size()) + " pieces for strokes " +
+                std::to_string(resume_stroke) + ".." + std::to_string(total - 1) + "; ";
+    if (part2.size() > total - resume_stroke) c.doubled += part2.size() - (total - resume_stroke);
+  }
+  check_run(intended, part1, 0, false, split, "first run", c);
+  check_run(intended, part2, resume_stroke, split, false, "resume", c);
+  if (split && resume_stroke < total) {
+    // The stroke both runs drew a part of: together all of it.
+    ink::Stroke covered = part1.back();
+    covered.insert(covered.end(), part2.front().begin(), part2.front().end());
+    if (strays(intended.strokes[resume_stroke], covered) > tolerance()) {
+      ++c.lost;
+      c.detail += "stroke " + std::to_string(resume_stroke) + " not all drawn by the two runs; ";
+    }
+  }
   EXPECT_EQ(c.lost, 0u) << c.detail;
   EXPECT_EQ(c.doubled, 0u) << c.detail;
-  EXPECT_LE(c.split, 1u) << c.detail;
-  std::cout << GetParam() << ": " << reference.strokes.size() << " strokes fault-free; "
-            << pieces.size() << " pieces drawn over the two runs (" << c.split
-            << " stroke split where it stopped), lost " << c.lost << ", doubled " << c.doubled
-            << "\n";
+  EXPECT_EQ(n1 + part2.size() - (split ? 1 : 0), total) << c.detail;
+  std::cout << engine << " " << fault << ": stopped after move " << first << " of "
+            << j.job(1)->moves_total() << "; " << total << " strokes intended, " << n1 << " + "
+            << part2.size() << " pieces drawn (" << (split ? "stroke " : "no stroke split")
+            << (split ? std::to_string(resume_stroke) + " split" : "") << "), lost " << c.lost
+            << ", doubled " << c.doubled << "\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(Faults, WriteResumeFault,
-                         ::testing::Values("reset-at=200", "close-at=260"),
-                         [](const ::testing::TestParamInfo<const char*>& param) {
-                           return std::string(param.param).substr(0, 5);
-                         });
+// Both engines' jobs start moving after about 125 s of homing, and their moves end at about 355 s
+// (font) and 320 s (rnn): a fault at 200 or 260 s comes while they are writing. Where in the job
+// it lands varies by a few moves from run to run (the VM runs against the wall clock); the check
+// above holds wherever it lands.
+INSTANTIATE_TEST_SUITE_P(
+    Faults, WriteResumeFault,
+    ::testing::Values(EngineFault{"font", "reset-at=200"}, EngineFault{"font", "close-at=260"},
+                      EngineFault{"rnn", "reset-at=200"}, EngineFault{"rnn", "close-at=260"}),
+    [](const ::testing::TestParamInfo<EngineFault>& param) {
+      return std::string(param.param.engine) + "_" + std::string(param.param.fault).substr(0, 5);
+    });
 
 }  // namespace
