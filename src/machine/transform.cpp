@@ -46,9 +46,13 @@ double Transform::pen_down_z_mm(double page_x_mm, double page_y_mm) const {
 double Transform::pen_clear_z_mm(double page_x_mm, double page_y_mm) const {
   const double up = profile_.pen.up_z_mm;
   if (!ramped()) return up;
+  // The paper there, flex included; but never within kTravelAboveContactMm of contact_z_mm, the
+  // height at the screws, which is how a reader of the G-code export (and `penscript plot`) tells
+  // a travel from drawing. Where the flex puts the paper lower the pen then clears it by more.
   const double paper =
       pen_down_z_mm(page_x_mm, page_y_mm) - (profile_.pen.down_z_mm - profile_.pen.contact_z_mm);
-  return std::max(up, paper - profile_.pen.lift_clearance_mm);
+  return std::max(up, std::min(paper - profile_.pen.lift_clearance_mm,
+                               profile_.pen.contact_z_mm - kTravelAboveContactMm));
 }
 
 void Transform::check(const StepPoint& p, double page_x, double page_y, int stroke) const {

@@ -38,6 +38,8 @@ struct StepPoint {
 // longer of X and Y in every direction (that one moves at least 1/sqrt(2) of the XY length), so
 // the coordinated move still runs at X/Y's speed: the climb is free.
 constexpr double kTravelSlope = 0.5;
+// A ramped travel stays at least this far above contact_z_mm (see pen_clear_z_mm).
+constexpr double kTravelAboveContactMm = 0.05;
 
 class Transform {
  public:
@@ -51,8 +53,8 @@ class Transform {
   double pen_down_z_mm(double page_x_mm, double page_y_mm) const;
   double pen_up_z_mm() const { return profile_.pen.up_z_mm; }
   // Z (mm) a lift ends at and a drop starts from at a page point: lift_clearance_mm above the
-  // paper there (flex compensation included), never higher than the up height; the up height
-  // itself when ramp_travel is off or the clearance is 0.
+  // paper there (flex included) but at least kTravelAboveContactMm above contact_z_mm, never
+  // higher than the up height; the up height itself when ramp_travel is off or the clearance is 0.
   double pen_clear_z_mm(double page_x_mm, double page_y_mm) const;
 
   // The whole job for one page: per stroke a travel (pen up) to its start, a lower, the draw moves,

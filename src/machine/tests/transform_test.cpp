@@ -115,11 +115,15 @@ TEST(Transform, RampedTravelLiftsOnlyToTheClearanceAndClimbsOnTheWay) {
   }
 }
 
-TEST(Transform, RampedClearanceFollowsTheFlexCompensation) {
+TEST(Transform, RampedClearanceFollowsTheFlexButStaysAboveTheContactHeight) {
   machine::Transform t(paper_machine());
-  // Machine (106, 105): the paper lies 0.444 mm lower there, so the lift stops lower too.
-  EXPECT_NEAR(t.pen_clear_z_mm(100, 100), 10.0 + 0.444 - 0.5, 1e-12);
   EXPECT_DOUBLE_EQ(t.pen_clear_z_mm(10, 20), 9.5);
+  // Machine (56, 15): the flex puts the paper 0.064 mm lower, and the lift stops that much lower.
+  EXPECT_NEAR(t.pen_clear_z_mm(50, 10), 9.564, 1e-12);
+  EXPECT_NEAR(t.pen_clear_z_mm(100, 100), 9.944, 1e-12);  // machine (106, 105): 0.444 lower
+  // Machine (136, 135): 0.684 mm lower; the lift stops 0.05 mm short of contact_z_mm (10.0), so a
+  // reader of the G-code tells the travel from drawing, and the pen clears the paper by 0.734.
+  EXPECT_DOUBLE_EQ(t.pen_clear_z_mm(130, 130), 9.95);
   // Never higher than the up height, nor with ramping off or no clearance.
   machine::Profile p = paper_machine();
   p.pen.up_z_mm = 9.8;
