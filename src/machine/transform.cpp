@@ -33,14 +33,15 @@ int32_t Transform::z_steps(double z_mm) const {
   return round_steps(z_mm, profile_.axes[2].steps_per_mm());
 }
 
-double Transform::pen_down_z_mm(double page_x_mm, double page_y_mm) const {
-  double z = profile_.pen.down_z_mm;
-  if (options_.z_compensation) {
-    // The screws are placed in the machine frame, so the ReLU sees machine millimetres.
-    z += profile_.z_compensation.offset_at(page_x_mm + profile_.page_offset_x_mm,
+double Transform::flex_mm(double page_x_mm, double page_y_mm) const {
+  if (!options_.z_compensation) return 0;
+  // The screws are placed in the machine frame, so the ReLU sees machine millimetres.
+  return profile_.z_compensation.offset_at(page_x_mm + profile_.page_offset_x_mm,
                                            page_y_mm + profile_.page_offset_y_mm);
-  }
-  return z;
+}
+
+double Transform::pen_down_z_mm(double page_x_mm, double page_y_mm) const {
+  return profile_.pen.down_z_mm + flex_mm(page_x_mm, page_y_mm);
 }
 
 double Transform::pen_clear_z_mm(double page_x_mm, double page_y_mm) const {
@@ -49,8 +50,7 @@ double Transform::pen_clear_z_mm(double page_x_mm, double page_y_mm) const {
   // The paper there, flex included; but never within kTravelAboveContactMm of contact_z_mm, the
   // height at the screws, which is how a reader of the G-code export (and `penscript plot`) tells
   // a travel from drawing. Where the flex puts the paper lower the pen then clears it by more.
-  const double paper =
-      pen_down_z_mm(page_x_mm, page_y_mm) - (profile_.pen.down_z_mm - profile_.pen.contact_z_mm);
+  const double paper = profile_.pen.contact_z_mm + flex_mm(page_x_mm, page_y_mm);
   return std::max(up, std::min(paper - profile_.pen.lift_clearance_mm,
                                profile_.pen.contact_z_mm - kTravelAboveContactMm));
 }

@@ -67,6 +67,8 @@ class Transform {
 
  private:
   void check(const StepPoint& p, double page_x, double page_y, int stroke) const;
+  // How much lower than at the screws the paper lies at a page point (0 without compensation).
+  double flex_mm(double page_x_mm, double page_y_mm) const;
   bool ramped() const { return options_.ramp_travel && profile_.pen.lift_clearance_mm > 0; }
 
   Profile profile_;
