@@ -3,6 +3,7 @@
 // (synth/rnn) or ink read from files.
 #pragma once
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -18,6 +19,15 @@ struct UnsupportedText : std::invalid_argument {
       : std::invalid_argument(message), characters(std::move(chars)) {}
   std::string characters;
 };
+
+// `path` with its modification time and size when it is a file; "" otherwise (missing, a folder).
+inline std::string file_revision(const std::string& path) {
+  std::error_code ec;
+  if (path.empty() || !std::filesystem::is_regular_file(path, ec)) return "";
+  const auto stamp = std::filesystem::last_write_time(path, ec).time_since_epoch().count();
+  const auto size = std::filesystem::file_size(path, ec);
+  return path + "@" + std::to_string(stamp) + ":" + std::to_string(size);
+}
 
 struct Options {
   double x_height_mm = 2.5;  // height of a lowercase x; everything scales with it
@@ -39,6 +49,13 @@ class Engine {
   // the engine cannot write.
   virtual std::vector<ink::Ink> write_lines(const std::vector<std::string>& lines,
                                             const Options& options) = 0;
+  // Changes whenever the files behind `style` change (a style post-trained again, a sample file
+  // rewritten), so that a cache of this engine's ink (synth/caching_engine.h) writes again rather
+  // than show old handwriting. The default: the modification time and size of `style` when it
+  // names a file; "" otherwise.
+  virtual std::string style_revision(const std::string& style) const {
+    return file_revision(style);
+  }
   ink::Ink write_line(const std::string& text, const Options& options) {
     return write_lines({text}, options).at(0);
   }

@@ -29,6 +29,15 @@ class RnnEngine : public Engine {
     return unknown_characters(sampler_.info().alphabet, text);
   }
 
+  // The files load_styled() or load_style() would read for `style`.
+  std::string style_revision(const std::string& style) const override {
+    const std::string styled = find_style_file(style);
+    if (!styled.empty()) return file_revision(styled);
+    if (style == "none") return "";
+    if (style.empty()) return file_revision(default_style_path());
+    return file_revision(style) + file_revision(styles_dir() + "/" + style + ".json");
+  }
+
   std::vector<ink::Ink> write_lines(const std::vector<std::string>& lines,
                                     const Options& options) override {
     std::string bad;

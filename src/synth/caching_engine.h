@@ -1,0 +1,46 @@
+// An engine that remembers the ink it last wrote. The server writes the same text again and again:
+// every preview after a drawing is dragged, then Write. With the network each of those is seconds
+// of sampling for ink the seed makes identical, so this keeps the last few results and answers a
+// repeat from memory. A style whose files changed (engine.h: style_revision) is written again.
+#pragma once
+#include <cstddef>
+#include <list>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "synth/engine.h"
+
+namespace synth {
+
+class CachingEngine : public Engine {
+ public:
+  explicit CachingEngine(std::unique_ptr<Engine> engine, size_t capacity = 16);
+
+  std::string name() const override { return engine_->name(); }
+  std::string unsupported(const std::string& text) const override {
+    return engine_->unsupported(text);
+  }
+  std::string style_revision(const std::string& style) const override {
+    return engine_->style_revision(style);
+  }
+  // One caller at a time writes (the network already uses the cores); a remembered answer is a
+  // copy of the first.
+  std::vector<ink::Ink> write_lines(const std::vector<std::string>& lines,
+                                    const Options& options) override;
+
+  size_t hits() const;
+  size_t misses() const;
+
+ private:
+  std::unique_ptr<Engine> engine_;
+  size_t capacity_;
+  mutable std::mutex mu_;
+  // Most recently used first: (key, ink).
+  std::list<std::pair<std::string, std::vector<ink::Ink>>> entries_;
+  size_t hits_ = 0, misses_ = 0;
+};
+
+}  // namespace synth

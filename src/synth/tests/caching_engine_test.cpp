@@ -1,0 +1,128 @@
+// The caching engine answers a repeat from memory and writes again whenever anything that shapes
+// the ink differs: the lines, an option, or the files behind the style.
+#include "synth/caching_engine.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+namespace synth {
+namespace {
+
+// Writes one point per line at x = the number of calls so far, so a test can tell a fresh answer
+// from a remembered one; "!" it cannot write.
+class CountingEngine : public Engine {
+ public:
+  explicit CountingEngine(int* calls) : calls_(calls) {}
+  std::string name() const override { return "counting"; }
+  std::string unsupported(const std::string& text) const override {
+    return text.find('!') == std::string::npos ? "" : "!";
+  }
+  std::vector<ink::Ink> write_lines(const std::vector<std::string>& lines,
+                                    const Options&) override {
+    for (const std::string& l : lines)
+      if (!unsupported(l).empty()) throw UnsupportedText("cannot write '!'", "!");
+    ++*calls_;
+    std::vector<ink::Ink> out(lines.size());
+    for (size_t i = 0; i < lines.size(); ++i) {
+      out[i].text = lines[i];
+      out[i].strokes.push_back({{static_cast<double>(*calls_), static_cast<double>(i)}});
+    }
+    return out;
+  }
+
+ private:
+  int* calls_;
+};
+
+TEST(CachingEngine, ARepeatIsAnsweredFromMemoryWithTheSameInk) {
+  int calls = 0;
+  CachingEngine engine(std::make_unique<CountingEngine>(&calls));
+  const std::vector<ink::Ink> first = engine.write_lines({"Thank you,", "Ada"}, Options{});
+  const std::vector<ink::Ink> again = engine.write_lines({"Thank you,", "Ada"}, Options{});
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(engine.hits(), 1u);
+  EXPECT_EQ(engine.misses(), 1u);
+  ASSERT_EQ(again.size(), 2u);
+  EXPECT_EQ(again[1].text, "Ada");
+  EXPECT_EQ(again[1].strokes[0][0].x, first[1].strokes[0][0].x);
+  EXPECT_EQ(engine.name(), "counting");
+}
+
+TEST(CachingEngine, AnyDifferenceInLinesOrOptionsWritesAgain) {
+  int calls = 0;
+  CachingEngine engine(std::make_unique<CountingEngine>(&calls));
+  engine.write_lines({"ab", "c"}, Options{});
+  engine.write_lines({"a", "bc"}, Options{});  // the same letters, split differently
+  Options o;
+  o.seed = 2;
+  engine.write_lines({"ab", "c"}, o);
+  o = Options{};
+  o.bias = 0.7500001;
+  engine.write_lines({"ab", "c"}, o);
+  o = Options{};
+  o.x_height_mm = 3;
+  engine.write_lines({"ab", "c"}, o);
+  o = Options{};
+  o.temperature = 0.5;
+  engine.write_lines({"ab", "c"}, o);
+  o = Options{};
+  o.style = "writer=3";
+  engine.write_lines({"ab", "c"}, o);
+  EXPECT_EQ(calls, 7);
+  EXPECT_EQ(engine.hits(), 0u);
+}
+
+TEST(CachingEngine, OnlyTheMostRecentlyUsedAreKept) {
+  int calls = 0;
+  CachingEngine engine(std::make_unique<CountingEngine>(&calls), 2);
+  engine.write_lines({"one"}, Options{});
+  engine.write_lines({"two"}, Options{});
+  engine.write_lines({"one"}, Options{});    // used again: now the most recent
+  engine.write_lines({"three"}, Options{});  // pushes out "two"
+  EXPECT_EQ(calls, 3);
+  engine.write_lines({"one"}, Options{});
+  EXPECT_EQ(calls, 3);
+  engine.write_lines({"two"}, Options{});
+  EXPECT_EQ(calls, 4);
+}
+
+TEST(CachingEngine, AnErrorIsNotRemembered) {
+  int calls = 0;
+  CachingEngine engine(std::make_unique<CountingEngine>(&calls));
+  EXPECT_THROW(engine.write_lines({"hi!"}, Options{}), UnsupportedText);
+  EXPECT_THROW(engine.write_lines({"hi!"}, Options{}), UnsupportedText);
+  EXPECT_EQ(engine.misses(), 2u);
+  EXPECT_EQ(engine.unsupported("hi!"), "!");
+}
+
+TEST(CachingEngine, AStyleFileRewrittenIsWrittenAgain) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("penscript-cache-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string style = (dir / "mine.json").string();
+  std::ofstream(style) << "first";
+  int calls = 0;
+  CachingEngine engine(std::make_unique<CountingEngine>(&calls));
+  Options o;
+  o.style = style;
+  engine.write_lines({"hello"}, o);
+  engine.write_lines({"hello"}, o);
+  EXPECT_EQ(calls, 1);
+  std::ofstream(style) << "second, longer";  // a new size, whatever the clock's resolution
+  engine.write_lines({"hello"}, o);
+  EXPECT_EQ(calls, 2);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(FileRevision, NamesAFileBySizeAndTimeAndIsEmptyForNoFile) {
+  EXPECT_EQ(file_revision(""), "");
+  EXPECT_EQ(file_revision("/nonexistent/penscript/style.json"), "");
+  EXPECT_EQ(file_revision(std::filesystem::temp_directory_path().string()), "");
+}
+
+}  // namespace
+}  // namespace synth
