@@ -48,6 +48,11 @@ State Firmware::state() const {
   return State::kIdle;
 }
 
+bool Firmware::quiet() const {
+  return shared_.busy.load(std::memory_order_acquire) == 0 && queue_.used() == 0 &&
+         events_.peek() == nullptr && out_head_ == out_tail_ && !stop_pending_;
+}
+
 int32_t Firmware::position(int axis) const {
   if (axis < 0 || axis >= kAxisCount) return 0;
   return shared_.position[axis].load(std::memory_order_relaxed);

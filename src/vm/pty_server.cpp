@@ -8,6 +8,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -102,17 +103,23 @@ void PtyServer::serve() {
     sim0 = vm_->now_us();
   }
   bool connected = false;
+  bool behind = false;
+  // A slice is at most 200 ms of machine time, or what 2 ms of wall time stands for at this
+  // speed: short enough that the lock is never held for long, long enough to keep up at 400x.
+  const uint64_t max_slice_us = std::max<uint64_t>(200000, static_cast<uint64_t>(2000 * speed_));
   while (running_) {
-    exchange(connected);
+    exchange(connected, behind ? 0 : 1);
     const double wall_us = std::chrono::duration<double, std::micro>(Clock::now() - wall0).count();
     const uint64_t target = sim0 + static_cast<uint64_t>(wall_us * speed_);
     std::function<void(const std::string&)> announce;
     std::string new_path;
     {
       std::lock_guard<std::mutex> lock(mu_);
+      // Waiting for the host, nothing happens: the clock jumps instead of polling through it.
+      vm_->skip_quiet_until(target);
       // In slices, so that the lock is never held for long when the simulation runs behind.
-      const uint64_t slice_end = std::min(target, vm_->now_us() + 200000);
-      vm_->run_until(slice_end);
+      vm_->run_until(std::min(target, vm_->now_us() + max_slice_us));
+      behind = vm_->now_us() < target;  // then do not wait for input before the next slice
       if (vm_->idle()) {
         const uint64_t rev = vm_->trace_revision();
         if (rev != trace_revision_at_idle_) {
@@ -139,9 +146,9 @@ void PtyServer::serve() {
   }
 }
 
-void PtyServer::exchange(bool& connected) {
+void PtyServer::exchange(bool& connected, int wait_ms) {
   pollfd p{master_, POLLIN, 0};
-  const int ready = ::poll(&p, 1, 1);
+  const int ready = ::poll(&p, 1, wait_ms);
   if (ready < 0 && errno != EINTR) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
     return;

@@ -51,7 +51,7 @@ class PtyServer {
   void open_port();  // throws PtyError; mu_ held or thread not started
   void close_port();
   void serve();
-  void exchange(bool& connected);  // one round of reading, simulating and writing
+  void exchange(bool& connected, int wait_ms);  // one round of reading and writing
 
   const double speed_;
   mutable std::mutex mu_;

@@ -194,6 +194,16 @@ bool VirtualMachine::idle() const {
   return s == fw::State::kIdle && static_cast<int>(firmware_->queue_free()) >= queue_capacity_;
 }
 
+bool VirtualMachine::skip_quiet_until(uint64_t t_us) {
+  if (!hal_->rx().empty() || !firmware_->quiet()) return false;
+  uint64_t to = t_us;
+  if (!events_.empty()) to = std::min(to, events_.back().at_us);
+  if (to <= now_us_) return false;
+  // The polls and services skipped stay due: the next run_until() runs each once, at the new time.
+  now_us_ = to;
+  return true;
+}
+
 bool VirtualMachine::run_until_idle(uint64_t max_us) {
   const uint64_t end = now_us_ + max_us;
   // Idle only counts once a poll has run while idle: the DONE of the last move is then sent.

@@ -69,6 +69,11 @@ class VirtualMachine {
   bool run_until_idle(uint64_t max_us = 3600ull * 1000000);
   // Nothing to do: all input read, the queue empty, the firmware at rest (or in alarm).
   bool idle() const;
+  // When nothing can happen before the host sends a byte (all input read, the firmware quiet, no
+  // fault due), moves the clock straight to t_us (or to the next fault) instead of polling
+  // through the wait, and returns true; otherwise does nothing and returns false. For a machine
+  // served in real time (pty_server.h), which would otherwise spend a core waiting at high speed.
+  bool skip_quiet_until(uint64_t t_us);
   uint64_t now_us() const { return now_us_; }
 
   // A firmware reset (the Pico's RUN pin): coils off, the banner again, the position lost. The

@@ -46,6 +46,38 @@ TEST(VirtualMachine, BootsWithTheBannerAndHomes) {
   EXPECT_TRUE(machine.trace().strokes.empty());  // homing lifts the pen first: nothing drawn
 }
 
+TEST(VirtualMachine, SkipsOnlyTimeInWhichNothingCanHappen) {
+  vm::VmOptions o = default_options();
+  o.faults.reset_at_s = {400};
+  vm::VirtualMachine machine(o);
+  vmtest::Driver host(machine);
+  ASSERT_EQ(host.next_line().rfind("READY PENSCRIPT", 0), 0u);
+  // A move in progress, then its DONE not yet reported: not quiet.
+  host.send("HOME");
+  machine.run_until(machine.now_us() + 1000);
+  EXPECT_FALSE(machine.skip_quiet_until(machine.now_us() + 1000000));
+  ASSERT_NE(host.wait_for("DONE ID:1", 120), "");
+  // Quiet: the clock jumps, and what happens next is as if it had polled through the wait.
+  const uint64_t polls = machine.stats().polls;
+  const uint64_t t = machine.now_us() + 60 * 1000000ull;
+  EXPECT_TRUE(machine.skip_quiet_until(t));
+  EXPECT_EQ(machine.now_us(), t);
+  EXPECT_EQ(machine.stats().polls, polls);
+  EXPECT_EQ(host.command("STATUS").rfind("STATUS IDLE", 0), 0u);
+  EXPECT_EQ(host.next_line().rfind("OK", 0), 0u);
+  // A byte waiting: not quiet until the firmware has read it.
+  machine.feed("ST");
+  EXPECT_FALSE(machine.skip_quiet_until(machine.now_us() + 1000000));
+  machine.feed("ATUS\n");
+  EXPECT_EQ(host.next_line().rfind("STATUS IDLE", 0), 0u);
+  EXPECT_EQ(host.next_line().rfind("OK", 0), 0u);
+  // Never past a fault: the skip stops at the reset, which then happens.
+  EXPECT_TRUE(machine.skip_quiet_until(500 * 1000000ull));
+  EXPECT_EQ(machine.now_us(), 400 * 1000000ull);
+  EXPECT_EQ(host.next_line().rfind("READY PENSCRIPT", 0), 0u);
+  EXPECT_EQ(machine.stats().resets, 1u);
+}
+
 TEST(VirtualMachine, DrawsASquareWithinAStepAndTheBacklash) {
   vm::VirtualMachine machine(default_options());
   const machine::Profile& p = machine.options().profile;
