@@ -1,8 +1,13 @@
 #include "event_hub.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace server {
+
+bool EventHub::is_snapshot(const std::string& type) {
+  return type == "position" || type == "job" || type == "status";
+}
 
 uint64_t EventHub::subscribe() {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -20,9 +25,15 @@ void EventHub::publish(const std::string& type, const std::string& json) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     Event e{next_event_++, type, json};
+    const bool snapshot = is_snapshot(type);
     for (auto& [id, q] : queues_) {
-      // Position events are frequent: keep only the newest one waiting per subscriber.
-      if (type == "position" && !q.empty() && q.back().type == "position") q.pop_back();
+      // A snapshot makes the one still waiting stale: the browser is sent only the newest. At
+      // the virtual machine's speed a job publishes hundreds a second, more than a stream of
+      // one event per write delivers.
+      if (snapshot) {
+        q.erase(std::remove_if(q.begin(), q.end(), [&](const Event& w) { return w.type == type; }),
+                q.end());
+      }
       q.push_back(e);
       while (q.size() > kMaxBacklog) q.pop_front();
     }

@@ -16,14 +16,17 @@ class EventHub {
  public:
   struct Event {
     uint64_t id;
-    std::string type;  // "progress", "position", "state", "log"
+    std::string type;  // "job", "position", "status", "adapt", "styles", "error-message", ...
     std::string json;  // the data, one line of JSON
   };
 
   // A subscriber's id; events published after subscribe() are delivered to it.
   uint64_t subscribe();
   void unsubscribe(uint64_t subscriber);
+  // "position", "job" and "status" are snapshots of the whole state: a new one replaces any of
+  // its type still waiting for a subscriber. Every other event is delivered.
   void publish(const std::string& type, const std::string& json);
+  static bool is_snapshot(const std::string& type);
   // Waits up to timeout_ms for the next event; false on timeout or when the hub closes.
   bool next(uint64_t subscriber, Event& out, int timeout_ms);
   void close();  // wakes every waiting stream so the server can shut down

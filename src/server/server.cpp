@@ -184,8 +184,13 @@ void Server::Impl::routes() {
         [this, sub](size_t, httplib::DataSink& sink) {
           EventHub::Event e;
           if (hub.next(sub, e, 15000)) {
-            std::string msg =
-                "id: " + std::to_string(e.id) + "\nevent: " + e.type + "\ndata: " + e.json + "\n\n";
+            // Everything waiting goes in one write: one small write per event is one TCP round
+            // trip each (Nagle's algorithm), which a busy job outpaces.
+            std::string msg;
+            do {
+              msg += "id: " + std::to_string(e.id) + "\nevent: " + e.type + "\ndata: " + e.json +
+                     "\n\n";
+            } while (msg.size() < 65536 && hub.next(sub, e, 0));
             return sink.write(msg.data(), msg.size());
           }
           // A comment line keeps the connection alive and notices a browser that went away.

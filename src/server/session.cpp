@@ -6,6 +6,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <deque>
+#include <map>
 #include <optional>
 
 #include "api_error.h"
@@ -20,8 +21,10 @@
 #include "machine/job_time.h"
 #include "machine/preview.h"
 #include "machine/resume.h"
+#include "machine/shaping.h"
 #include "machine/transform.h"
 #include "store.h"
+#include "synth/caching_engine.h"
 #include "synth/engine.h"
 #include "text/layout.h"
 #include "text/page.h"
@@ -50,6 +53,13 @@ std::string text_field(const json& body, const char* key, const std::string& fal
   if (!body.contains(key) || body[key].is_null()) return fallback;
   if (!body[key].is_string()) throw ApiError(400, std::string("'") + key + "' must be a string");
   return body[key].get<std::string>();
+}
+
+bool flag(const json& body, const char* key, bool fallback) {
+  if (!body.contains(key) || body[key].is_null()) return fallback;
+  if (!body[key].is_boolean())
+    throw ApiError(400, std::string("'") + key + "' must be true or false");
+  return body[key].get<bool>();
 }
 
 // Characters, not bytes: UTF-8 continuation bytes do not count.
@@ -98,6 +108,12 @@ struct Session::Impl {
   DrawingLibrary drawings;
   journal::Journal journal;    // the jobs' moves and progress, in the same SQLite file as the store
   json interrupted = nullptr;  // the last job that can be resumed, as the Write page offers it
+
+  // The engines, each made once (the network takes a second to load) and remembering the ink it
+  // last wrote, so that a preview after a drawing moved, and the Write after the preview, do not
+  // sample the network again for the same text (synth/caching_engine.h).
+  std::mutex engines_mu;
+  std::map<std::string, std::unique_ptr<synth::CachingEngine>> engines;
 
   std::mutex mu;  // the profile, the connection and everything about the current job
   machine::Profile profile;
@@ -250,9 +266,9 @@ struct Session::Impl {
                               " characters; the server writes at most " +
                               std::to_string(options.max_text_chars) + " at a time");
     }
-    std::unique_ptr<synth::Engine> engine;
+    synth::Engine* engine = nullptr;
     try {
-      engine = synth::make_engine(text_field(body, "engine", synth::default_engine_name()));
+      engine = &engine_named(text_field(body, "engine", synth::default_engine_name()));
     } catch (const std::exception& e) {
       throw ApiError(400, e.what());
     }
@@ -298,7 +314,15 @@ struct Session::Impl {
       }
       plan.lines = layout.lines;
       if (layout.shrunk_lines) plan.warnings.push_back("some lines were shrunk to fit the width");
-      for (text::PageInk& page : layout.pages) text_pages.push_back(std::move(page.ink));
+      // Simplified to the machine's resolution and its strokes ordered within each line, as
+      // `penscript write` does (machine/shaping.h): the preview shows what is drawn.
+      const bool shaping = flag(body, "shaping", true);
+      const double pitch = text::line_pitch_mm(lo.page, so.x_height_mm);
+      for (text::PageInk& page : layout.pages) {
+        text_pages.push_back(shaping
+                                 ? machine::shape_page(page.ink, machine::shape_options(p), pitch)
+                                 : std::move(page.ink));
+      }
     }
     for (const ink::Ink& page : text_pages) plan.text_boxes.push_back(ink::bounds(page));
     plan.drawings =
@@ -322,6 +346,16 @@ struct Session::Impl {
     }
     plan.drawings.pages.clear();
     return plan;
+  }
+
+  synth::Engine& engine_named(const std::string& name) {
+    std::lock_guard<std::mutex> lock(engines_mu);
+    auto it = engines.find(name);
+    if (it == engines.end()) {
+      it = engines.emplace(name, std::make_unique<synth::CachingEngine>(synth::make_engine(name)))
+               .first;
+    }
+    return *it->second;
   }
 
   machine::Profile profile_copy() {
@@ -367,6 +401,7 @@ struct Session::Impl {
     size_t done_before = done_already;
     std::string state = "done", message;
     auto last_store = std::chrono::steady_clock::now();
+    std::chrono::steady_clock::time_point last_publish;  // of the job's progress and the pen
     try {
       for (size_t i = 0; i < pages.size() || (pages.empty() && i == 0); ++i) {
         static const PageJob kNothing;
@@ -404,22 +439,32 @@ struct Session::Impl {
               std::lock_guard<std::mutex> lock(mu);
               job["moves_done"] = done_before + page_done - page.first;
               if (pr.remaining_s >= 0) job["eta_s"] = pr.remaining_s;
+              const json state_before = job["state"];
               if (!streamer->paused() || job["state"] != "paused") {
                 job["state"] = streamer->paused() ? "paused" : "running";
               }
-              publish_job();
               if (pr.done > 0) {
                 const machine::Move& m = j.moves[pr.done - 1];
                 pos[0] = m.x;
                 pos[1] = m.y;
                 pos[2] = m.z;
-                hub.publish("position", json{{"page", i},
-                                             {"x_mm", j.page_x_mm(m)},
-                                             {"y_mm", j.page_y_mm(m)},
-                                             {"down", m.kind == machine::MoveKind::kDraw}}
-                                            .dump());
               }
+              // At most 20 updates a second (a change of state at once): the virtual machine at
+              // 400x finishes hundreds of moves a second, more than a browser redraws.
               const auto now = std::chrono::steady_clock::now();
+              if (job["state"] != state_before ||
+                  now - last_publish >= std::chrono::milliseconds(50)) {
+                last_publish = now;
+                publish_job();
+                if (pr.done > 0) {
+                  const machine::Move& m = j.moves[pr.done - 1];
+                  hub.publish("position", json{{"page", i},
+                                               {"x_mm", j.page_x_mm(m)},
+                                               {"y_mm", j.page_y_mm(m)},
+                                               {"down", m.kind == machine::MoveKind::kDraw}}
+                                              .dump());
+                }
+              }
               if (record && now - last_store > std::chrono::seconds(1)) {
                 last_store = now;
                 store.update_job(record, job["state"], done_before + page_done - page.first);

@@ -115,6 +115,21 @@ TEST_F(ApiTest, PreviewReturnsAnSvgPageWithCounts) {
   EXPECT_GT(p["estimate_s"].get<double>(), 0);
 }
 
+TEST_F(ApiTest, PreviewsAreShapedAsTheCommandLineDoesAndRepeatable) {
+  const json body = {{"text", "Hello\nworld"}, {"engine", "font"}};
+  json shaped = post("/api/preview", body);
+  json again = post("/api/preview", body);  // remembered: the same ink, the same moves
+  EXPECT_EQ(again["pages"][0]["svg"], shaped["pages"][0]["svg"]);
+  json raw = body;
+  raw["shaping"] = false;
+  json unshaped = post("/api/preview", raw);
+  // Simplified to the machine's resolution: fewer moves for the same handwriting.
+  EXPECT_LT(shaped["moves"].get<int>(), unshaped["moves"].get<int>());
+  EXPECT_NEAR(shaped["pen_down_mm"].get<double>(), unshaped["pen_down_mm"].get<double>(), 1.0);
+  raw["shaping"] = "no";
+  EXPECT_EQ(post("/api/preview", raw, 400)["error"], "'shaping' must be true or false");
+}
+
 TEST_F(ApiTest, HomeThenJogMovesThePen) {
   json s = home();
   ASSERT_TRUE(s["homed"].get<bool>()) << s.dump();

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "server/event_hub.h"
 
@@ -86,6 +88,23 @@ TEST(EventHub, EverySubscriberGetsEachEventOnce) {
   ASSERT_TRUE(hub.next(b, e, 10));
   hub.unsubscribe(a);
   EXPECT_EQ(hub.subscribers(), 1u);
+}
+
+TEST(EventHub, ASnapshotReplacesTheOneWaitingOthersAreAllDelivered) {
+  server::EventHub hub;
+  uint64_t a = hub.subscribe();
+  hub.publish("job", "1");
+  hub.publish("error-message", "e1");
+  hub.publish("position", "p1");
+  hub.publish("job", "2");
+  hub.publish("error-message", "e2");
+  hub.publish("status", "s1");
+  hub.publish("job", "3");
+  std::vector<std::string> got;
+  server::EventHub::Event e;
+  while (hub.next(a, e, 0)) got.push_back(e.type + ":" + e.json);
+  EXPECT_EQ(got, (std::vector<std::string>{"error-message:e1", "position:p1", "error-message:e2",
+                                           "status:s1", "job:3"}));
 }
 
 TEST(EventHub, PositionEventsCoalesceAndBacklogIsBounded) {
