@@ -109,7 +109,9 @@ test('place a signature under a letter and write both', { timeout: 280000 }, asy
                   await page.textContent('#conn'), '|', JSON.stringify(errors), await page.evaluate(() => document.activeElement.outerHTML.slice(0, 200)));
       throw e;
     });
-    assert.equal(await page.textContent('#write-msg.error').catch(() => ''), '', 'Write was accepted');
+    // Counted, not read: reading waits (30 s) for an error message that should never come.
+    assert.equal(await page.locator('#write-msg.error').count(), 0,
+                 `Write was accepted: ${await page.textContent('#write-msg')}`);
     assert.match(await page.textContent('#progress-text'), /done — 100 %/);
     assert.equal(await page.locator('#pen').count(), 1, 'the pen is drawn over the preview');
     const shot = path.join(dir, 'web-ui-drawing.png');
