@@ -143,12 +143,18 @@ const capture = (() => {
     return svg;
   }
 
+  // Two refreshes can overlap (a save's own and the server's `styles` event): only the newest
+  // request's answer is shown, and the list is emptied when it arrives, not before the request,
+  // or both answers would be appended.
+  let listSeq = 0;
   async function listSamples() {
     const ul = $('#cap-samples');
-    ul.innerHTML = '';
-    if (!style) return;
+    const seq = ++listSeq;
+    if (!style) { ul.innerHTML = ''; return; }
     try {
       const r = await api('samples?style=' + encodeURIComponent(style));
+      if (seq !== listSeq) return;
+      ul.innerHTML = '';
       if (!r.samples.length) ul.innerHTML = '<li class="hint">No lines in this style yet.</li>';
       for (const s of r.samples) {
         const li = document.createElement('li');

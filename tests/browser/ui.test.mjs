@@ -31,10 +31,19 @@ test('write on the virtual machine from the browser', { timeout: 240000 }, async
     assert.match(await page.textContent('#preview-info'), /1 page\(s\), 2 line\(s\)/);
 
     await page.click('#btn-home');
-    await page.waitForFunction(() => /HOMED|yes/.test(document.querySelector('#machine-info').textContent) ||
-                                     /IDLE/.test(document.querySelector('#conn').textContent), null, { timeout: 60000 });
+    // Homed as the server says, not as the page last showed it: a status shown before the homing
+    // began also reads IDLE, and a Write sent while the machine homes is refused as busy.
+    await page.waitForFunction(async () => {
+      const s = await (await fetch('/api/status')).json();
+      return s.homed && !s.busy;
+    }, null, { timeout: 60000, polling: 250 });
     await page.click('#btn-write');
-    await page.waitForFunction(() => document.querySelector('#progress').value >= 100, null, { timeout: 180000 });
+    await page.waitForFunction(() => document.querySelector('#progress').value >= 100, null, { timeout: 180000 })
+      .catch(async (e) => {
+        console.log('WRITE', await page.textContent('#progress-text'), '|', await page.textContent('#write-msg'),
+                    '|', await page.textContent('#conn'));
+        throw e;
+      });
     // 100 % comes with the last move's DONE; the job is 'done' once the worker has finished.
     await page.waitForFunction(() => /done/.test(document.querySelector('#progress-text').textContent),
                                null, { timeout: 30000 });
