@@ -443,11 +443,11 @@ struct Session::Impl {
               if (!streamer->paused() || job["state"] != "paused") {
                 job["state"] = streamer->paused() ? "paused" : "running";
               }
-              if (pr.done > 0) {
-                const machine::Move& m = j.moves[pr.done - 1];
-                pos[0] = m.x;
-                pos[1] = m.y;
-                pos[2] = m.z;
+              const machine::Move* last = pr.done > 0 ? &j.moves[pr.done - 1] : nullptr;
+              if (last) {
+                pos[0] = last->x;
+                pos[1] = last->y;
+                pos[2] = last->z;
               }
               // At most 20 updates a second (a change of state at once): the virtual machine at
               // 400x finishes hundreds of moves a second, more than a browser redraws.
@@ -456,12 +456,11 @@ struct Session::Impl {
                   now - last_publish >= std::chrono::milliseconds(50)) {
                 last_publish = now;
                 publish_job();
-                if (pr.done > 0) {
-                  const machine::Move& m = j.moves[pr.done - 1];
+                if (last) {
                   hub.publish("position", json{{"page", i},
-                                               {"x_mm", j.page_x_mm(m)},
-                                               {"y_mm", j.page_y_mm(m)},
-                                               {"down", m.kind == machine::MoveKind::kDraw}}
+                                               {"x_mm", j.page_x_mm(*last)},
+                                               {"y_mm", j.page_y_mm(*last)},
+                                               {"down", last->kind == machine::MoveKind::kDraw}}
                                               .dump());
                 }
               }

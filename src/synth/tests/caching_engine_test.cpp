@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <vector>
 
 namespace synth {
 namespace {
@@ -57,21 +58,17 @@ TEST(CachingEngine, AnyDifferenceInLinesOrOptionsWritesAgain) {
   CachingEngine engine(std::make_unique<CountingEngine>(&calls));
   engine.write_lines({"ab", "c"}, Options{});
   engine.write_lines({"a", "bc"}, Options{});  // the same letters, split differently
-  Options o;
-  o.seed = 2;
-  engine.write_lines({"ab", "c"}, o);
-  o = Options{};
-  o.bias = 0.7500001;
-  engine.write_lines({"ab", "c"}, o);
-  o = Options{};
-  o.x_height_mm = 3;
-  engine.write_lines({"ab", "c"}, o);
-  o = Options{};
-  o.temperature = 0.5;
-  engine.write_lines({"ab", "c"}, o);
-  o = Options{};
-  o.style = "writer=3";
-  engine.write_lines({"ab", "c"}, o);
+  // Each option changed on its own from the defaults.
+  const std::vector<void (*)(Options&)> changes = {
+      [](Options& o) { o.seed = 2; },           [](Options& o) { o.bias = 0.7500001; },
+      [](Options& o) { o.x_height_mm = 3; },    [](Options& o) { o.temperature = 0.5; },
+      [](Options& o) { o.style = "writer=3"; },
+  };
+  for (auto change : changes) {
+    Options o;
+    change(o);
+    engine.write_lines({"ab", "c"}, o);
+  }
   EXPECT_EQ(calls, 7);
   EXPECT_EQ(engine.hits(), 0u);
 }
