@@ -7,7 +7,7 @@
 
 set(PENSCRIPT_FUZZ_TARGETS
   firmware_core_fuzz ink_json_fuzz profile_fuzz svg_font_fuzz jhf_font_fuzz corpus_jsonl_fuzz
-  iam_ondb_fuzz gcode_reader_fuzz svg_reader_fuzz gcode_roundtrip_fuzz)
+  iam_ondb_fuzz unipen_fuzz gcode_reader_fuzz svg_reader_fuzz gcode_roundtrip_fuzz)
 
 if(PENSCRIPT_FUZZ)
   function(penscript_fuzzer name)
@@ -22,6 +22,7 @@ if(PENSCRIPT_FUZZ)
   penscript_fuzzer(jhf_font_fuzz penscript_font)
   penscript_fuzzer(corpus_jsonl_fuzz penscript_corpus)
   penscript_fuzzer(iam_ondb_fuzz penscript_corpus)
+  penscript_fuzzer(unipen_fuzz penscript_corpus)
   penscript_fuzzer(gcode_reader_fuzz penscript_plot)
   penscript_fuzzer(svg_reader_fuzz penscript_plot)
   penscript_fuzzer(gcode_roundtrip_fuzz penscript_machine penscript_plot)

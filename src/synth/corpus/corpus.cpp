@@ -133,7 +133,14 @@ std::string meta_to_json(const Meta& m) {
       {"holdout_font", m.holdout_font},
       {"x_height_mm", m.x_height_mm},
       {"points", "[x_mm, y_mm, eos]; baseline y = 0, y down; eos = 1 ends a pen-down stroke"}};
-  return doc.dump(2) + "\n";
+  if (!m.source.empty()) {
+    doc["source"] = m.source;
+    doc["writer_names"] = m.writer_names;
+    doc["test_writers"] = m.test_writers;
+    doc["test_lines"] = m.test_lines;
+  }
+  if (m.rate_hz > 0) doc["rate_hz"] = m.rate_hz;
+  return doc.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 Meta read_meta(const std::string& path) {
@@ -153,6 +160,11 @@ Meta read_meta(const std::string& path) {
     m.fonts = doc.at("fonts").get<std::vector<std::string>>();
     m.holdout_font = doc.value("holdout_font", std::string());
     m.x_height_mm = doc.value("x_height_mm", 0.0);
+    m.source = doc.value("source", std::string());
+    m.writer_names = doc.value("writer_names", std::vector<std::string>());
+    m.test_writers = doc.value("test_writers", std::vector<int>());
+    m.test_lines = doc.value("test_lines", size_t(0));
+    m.rate_hz = doc.value("rate_hz", 0.0);
   } catch (const json::exception& e) {
     throw CorpusError(path + ": " + e.what());
   }

@@ -64,6 +64,12 @@ struct Meta {
   std::vector<std::string> fonts;  // the fonts used in train
   std::string holdout_font;        // a font only in valid ("" when none)
   double x_height_mm = 0;          // nominal x-height the lines were written at
+  // Real handwriting (penscript corpus --unipen); empty / 0 for the synthetic corpus.
+  std::string source;                     // where the lines came from, with its credit
+  std::vector<std::string> writer_names;  // writer id -> the source's name ("site/writer")
+  std::vector<int> test_writers;          // held out for evaluation: never trained or tuned on
+  size_t test_lines = 0;
+  double rate_hz = 0;  // points per second of pen-down time (0: not resampled in time)
 };
 std::string meta_to_json(const Meta& meta);
 Meta read_meta(const std::string& path);  // throws CorpusError
