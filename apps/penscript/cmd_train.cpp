@@ -33,6 +33,8 @@ app::CommandRegistration train_command{
        sub.add_option("--mixtures", o.sizes.mixtures, "output mixture components (M)");
        sub.add_option("--seed", o.seed, "seed of the initial weights and the batch order");
        sub.add_flag("--resume", o.resume, "continue from the checkpoint (MODEL.ckpt)");
+       sub.add_option("--init", o.init_model_path,
+                      "warm start: begin from this trained model's weights (step 0)");
        sub.add_option("--lr", o.learning_rate, "Adam learning rate");
        sub.add_option("--clip", o.clip_norm, "global gradient-norm clip");
        sub.add_option("--threads", o.threads, "libtorch threads");
@@ -58,6 +60,10 @@ app::CommandRegistration train_command{
          synth::rnn::CorpusLines data = synth::rnn::read_corpus_lines(
              args->corpus, args->prepare, args->max_lines, args->options.valid_lines);
          opt.corpus_record = data.record;
+         // With every point kept (--spacing 0), the steps are the corpus's samples in time, so
+         // the network's ink can carry time stamps.
+         if (args->prepare.spacing <= 0 && data.record.value("rate_hz", 0.0) > 0)
+           opt.points_per_second = data.record["rate_hz"].get<double>();
          std::cout << "corpus " << args->corpus << ": " << data.train.size() << " training lines, "
                    << data.valid.size() << " held-out lines (" << data.skipped << " left out), "
                    << "x-height " << data.x_height_mm << " mm" << std::endl;

@@ -5,16 +5,25 @@
 
 namespace synth::rnn {
 
+double pen_up_seconds(double x_heights) {
+  // A short lift between letters takes about a tenth of a second; longer jumps are flown at
+  // about 20 x-heights per second (what UNIPEN's sites with pen-up samples show, roughly).
+  return 0.1 + std::max(0.0, x_heights) / 20.0;
+}
+
 ink::Ink offsets_to_ink(const std::vector<std::array<float, 3>>& offsets, double x_height_mm,
-                        const std::string& text) {
+                        const std::string& text, double points_per_second) {
   ink::Ink out;
   out.text = text;
-  double x = 0, y = 0;
+  double x = 0, y = 0, t = 0;
+  const double step = points_per_second > 0 ? 1.0 / points_per_second : 0;
   ink::Stroke stroke;
   for (const auto& o : offsets) {
     x += double(o[0]) * x_height_mm;
     y += double(o[1]) * x_height_mm;
-    stroke.push_back({x, y, 0});
+    if (step > 0 && !(out.strokes.empty() && stroke.empty()))
+      t += stroke.empty() ? pen_up_seconds(std::hypot(o[0], o[1])) : step;
+    stroke.push_back({x, y, t});
     if (o[2] > 0.5f) {
       out.strokes.push_back(std::move(stroke));
       stroke.clear();

@@ -21,6 +21,7 @@ class RnnEngine : public Engine {
         base_(load(path)),
         sampler_(base_, path),
         spacing_(model_spacing(base_)),
+        points_per_second_(base_.header.value("points_per_second", 0.0)),
         threads_(std::max(1, threads)) {}
 
   std::string name() const override { return "rnn"; }
@@ -85,7 +86,8 @@ class RnnEngine : public Engine {
 
     std::vector<ink::Ink> out;
     for (size_t i = 0; i < lines.size(); ++i) {
-      ink::Ink ink = offsets_to_ink(sampled[i].offsets, options.x_height_mm, lines[i]);
+      ink::Ink ink =
+          offsets_to_ink(sampled[i].offsets, options.x_height_mm, lines[i], points_per_second_);
       place_on_baseline(ink, options.x_height_mm);
       out.push_back(std::move(ink));
     }
@@ -132,6 +134,7 @@ class RnnEngine : public Engine {
   ModelFile base_;
   Sampler sampler_;
   double spacing_;
+  double points_per_second_;  // 0: the network was not trained on points sampled in time
   int threads_;
   std::mutex styles_mutex_;
   std::map<std::string, std::pair<std::filesystem::file_time_type, std::shared_ptr<const Styled>>>

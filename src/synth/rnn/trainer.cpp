@@ -356,6 +356,17 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
       }
     truncate_log(log_path, step);
     say("resumed " + ckpt_path + " at step " + std::to_string(step));
+  } else if (!options.init_model_path.empty()) {
+    ModelFile init = load_model_file(options.init_model_path);
+    const ModelInfo info = info_from_json(init.header, options.init_model_path);
+    check_parameters(init, info, options.init_model_path);
+    net = network_from_file(init, info);
+    record["warm_start"] = {{"from", options.init_model_path},
+                            {"its_training", init.header.value("training", nlohmann::json())}};
+    say("warm start from " + options.init_model_path);
+    std::ofstream(log_path, std::ios::trunc)
+        << "step,epoch,train_nats_per_point,train_nats_per_line,valid_nats_per_point,"
+           "valid_nats_per_line,grad_norm,wall_seconds\n";
   } else {
     ModelInfo info;
     info.sizes = options.sizes;
@@ -397,6 +408,7 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
     record["seed"] = order_seed;
     record["learning_rate"] = options.learning_rate;
     if (!options.corpus_record.is_null()) record["corpus"] = options.corpus_record;
+    if (options.points_per_second > 0) record["points_per_second"] = options.points_per_second;
     file.header["training"] = record;
     file.header["kind"] = "checkpoint";
     file.header["trainer"] = {{"step", step},
@@ -409,6 +421,8 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
     save_model_file(file, ckpt_path);
     ModelFile model = to_file(net, nullptr);
     model.header["kind"] = "model";
+    if (record.contains("points_per_second"))
+      model.header["points_per_second"] = record["points_per_second"];
     model.header["training"] = record;
     save_model_file(model, options.model_path);
   };

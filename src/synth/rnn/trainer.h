@@ -26,6 +26,12 @@ struct TrainOptions {
   Sizes sizes;
   uint64_t seed = 1;
   bool resume = false;  // continue from checkpoint_path (sizes and data come from it)
+  // Start from this trained network's weights, sizes, alphabet and normalisation (a warm start:
+  // step 0, fresh Adam), instead of random weights. Ignored when resuming.
+  std::string init_model_path;
+  // The data's points per second of pen-down time (0: resampled in space, no timing). Written to
+  // the model so the sampler can give its ink real time stamps.
+  double points_per_second = 0;
   double learning_rate = 1e-3;
   double clip_norm = 3.0;  // global gradient-norm clip
   int threads = 1;

@@ -91,6 +91,19 @@ TEST(LineInk, OffsetsBecomeStrokesInMillimetres) {
   EXPECT_EQ(ink.text, "ab");
   EXPECT_DOUBLE_EQ(ink.strokes[0][1].x, 4.0);
   EXPECT_DOUBLE_EQ(ink.strokes[1][0].y, 2.0);
+  EXPECT_EQ(ink.strokes[1][1].t, 0.0);  // a network not trained in time gives no time stamps
+}
+
+TEST(LineInk, ANetworkSampledInTimeGivesTimeStamps) {
+  // At 40 points per second each step on the paper is 25 ms; the lift between strokes takes the
+  // estimated time in the air for its jump (here 1 x-height).
+  const ink::Ink ink = offsets_to_ink({{1, 0, 0}, {1, 0, 1}, {1, 0, 0}, {0, -1, 1}}, 2.0, "ab", 40);
+  ASSERT_EQ(ink.strokes.size(), 2u);
+  EXPECT_DOUBLE_EQ(ink.strokes[0][0].t, 0.0);
+  EXPECT_DOUBLE_EQ(ink.strokes[0][1].t, 0.025);
+  EXPECT_DOUBLE_EQ(ink.strokes[1][0].t, 0.025 + pen_up_seconds(1.0));
+  EXPECT_DOUBLE_EQ(ink.strokes[1][1].t, 0.05 + pen_up_seconds(1.0));
+  EXPECT_GT(pen_up_seconds(10), pen_up_seconds(1));
 }
 
 }  // namespace

@@ -66,6 +66,36 @@ TEST(Trainer, ResumeAfterStopMatchesUninterruptedRun) {
   EXPECT_NE(start.tensors.at("p/out_w").data, a.tensors.at("p/out_w").data);
 }
 
+TEST(Trainer, WarmStartBeginsFromTheGivenNetwork) {
+  const auto lines = testing::synthetic_lines(kTexts, 3);
+  TrainOptions first = tiny_options(testing::temp_dir("warm-from"));
+  first.steps = 4;
+  train(first, lines, {});
+  const ModelFile from = load_model_file(first.model_path);
+
+  // One step at learning rate 0 from it: the same weights, a fresh run that says where it started.
+  TrainOptions warm = tiny_options(testing::temp_dir("warm-to"));
+  warm.init_model_path = first.model_path;
+  warm.sizes = {20, 1, 3, 4};  // ignored: the sizes come from the network started from
+  warm.steps = 1;
+  warm.learning_rate = 0;
+  warm.points_per_second = 40;
+  const TrainResult r = train(warm, lines, {});
+  EXPECT_EQ(r.steps, 1);
+  const ModelFile same = load_model_file(warm.model_path);
+  for (const auto& [name, tensor] : from.tensors)
+    EXPECT_EQ(tensor.data, same.tensors.at(name).data) << name;
+  EXPECT_EQ(same.header["training"]["warm_start"]["from"], first.model_path);
+  EXPECT_EQ(same.header["points_per_second"], 40.0);
+
+  // And training from there moves the weights.
+  warm.steps = 3;
+  warm.learning_rate = 1e-2;
+  train(warm, lines, {});
+  EXPECT_NE(load_model_file(warm.model_path).tensors.at("p/out_w").data,
+            from.tensors.at("p/out_w").data);
+}
+
 TEST(Trainer, ResumeWithoutCheckpointIsAClearError) {
   const std::string dir = testing::temp_dir("nockpt");
   TrainOptions o = tiny_options(dir);
