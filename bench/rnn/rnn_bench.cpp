@@ -129,7 +129,8 @@ int main(int argc, char** argv) {
     std::cout << "model " << model << ": " << file.header.at("layers") << " x "
               << file.header.at("hidden") << ", step " << training.value("steps", 0) << ", valid "
               << training.value("valid_nats_per_point", 0.0) << " nats/point\n";
-    const synth::rnn::Priming priming = synth::rnn::load_style(style, sampler.info());
+    const synth::rnn::Priming priming =
+        synth::rnn::load_style(style, sampler.info(), synth::rnn::model_resampling(file));
     const synth::rnn::Priming* prime = priming.line.offsets.empty() ? nullptr : &priming;
     sentences = std::min(sentences, kSentences.size());
     const std::vector<std::string> texts(kSentences.begin(),

@@ -63,7 +63,10 @@ std::map<int, Writer> read_writers(const std::string& corpus, const std::set<int
                                    const synth::rnn::ModelFile& model, size_t per_writer) {
   const synth::rnn::ModelInfo info = synth::rnn::info_from_json(model.header, "model");
   synth::rnn::PrepareOptions prep;
-  prep.spacing = synth::rnn::model_spacing(model);
+  // The corpus's points are as the network was trained on them: in time (keep them all), or to
+  // be resampled in space.
+  const synth::rnn::Resampling resampling = synth::rnn::model_resampling(model);
+  prep.spacing = resampling.points_per_second > 0 ? 0 : resampling.spacing;
   prep.x_height_mm = kXh;
   prep.max_chars = 40;
   prep.max_points = 700;

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "ink/resample.h"
 #include "synth/corpus/detokenize.h"
 
 namespace synth::corpus::unipen {
@@ -50,31 +51,6 @@ std::array<double, 2> mm_per_unit(const Settings& s) {
   if (y == 0) y = x;
   if (x == 0) x = y = 1;
   return {x, y};
-}
-
-// Samples of each stroke at `rate` points per second (linear in time), keeping its first and last.
-ink::Stroke resample(const ink::Stroke& s, double rate) {
-  ink::Stroke out;
-  if (s.empty()) return out;
-  out.push_back(s.front());
-  const double step = 1 / rate;
-  double next = s.front().t + step;
-  for (size_t i = 1; i < s.size(); ++i) {
-    const ink::Point& a = s[i - 1];
-    const ink::Point& b = s[i];
-    while (next < b.t) {
-      const double f = b.t > a.t ? (next - a.t) / (b.t - a.t) : 1;
-      out.push_back({a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), next});
-      next += step;
-    }
-  }
-  if (s.size() > 1) {
-    const ink::Point& last = s.back();
-    // The last sample may fall a moment before the stroke's end: keep the true end instead.
-    if (out.size() > 1 && last.t - out.back().t < 0.25 * step) out.pop_back();
-    out.push_back(last);
-  }
-  return out;
 }
 
 struct Box {
@@ -253,7 +229,7 @@ CleanLine clean_line(const std::vector<Component>& strokes, const std::string& l
   if (out.width_per_char < o.min_width_per_char) return drop(Drop::TooNarrow);
   if (out.width_per_char > o.max_width_per_char) return drop(Drop::TooWide);
 
-  for (auto& s : out.ink.strokes) s = resample(s, o.rate_hz);
+  for (auto& s : out.ink.strokes) s = ink::resample_in_time(s, o.rate_hz);
   out.record = record_from_ink(out.ink);
   out.record.text = out.text;
   return out;

@@ -4,7 +4,7 @@ find_package(Torch REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(penscript_rnn model_file.cpp layout.cpp dataset.cpp corpus_lines.cpp sampler.cpp
-                         rehearsal.cpp
+                         rehearsal.cpp resampling.cpp
                          line_ink.cpp style.cpp style_file.cpp adapt.cpp rnn_engine.cpp
                          trainer.cpp)
 target_include_directories(penscript_rnn PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -36,8 +36,8 @@ constexpr double kMaxPointsPerChar = 40.0;
 // Rehearsal lines that never train, for measuring what post-training does to other hands.
 constexpr size_t kRehearsalGuard = 4;
 
-// The sample in x-heights, baseline at y = 0, starting at x = 0: [x, y, eos].
-Points normalised_points(const StyleSample& sample) {
+// The sample in x-heights, baseline at y = 0, starting at x = 0, as the network reads it.
+NetworkPoints normalised_points(const StyleSample& sample, const Resampling& resampling) {
   ink::Ink ink = sample.ink;
   if (sample.x_height > 0) {
     const ink::Box box = ink::bounds(ink);
@@ -46,7 +46,7 @@ Points normalised_points(const StyleSample& sample) {
   } else {
     corpus::normalize_line(ink, 1.0);
   }
-  return corpus::record_from_ink(ink).points;
+  return network_points(ink, resampling);
 }
 
 size_t written_chars(const std::string& text) {
@@ -57,7 +57,7 @@ std::string name_of(const StyleSample& s, size_t index) {
   return s.label.empty() ? "sample " + std::to_string(index + 1) : s.label;
 }
 
-void check_sample_at(const StyleSample& sample, const ModelInfo& info, double spacing,
+void check_sample_at(const StyleSample& sample, const ModelInfo& info, const Resampling& resampling,
                      const std::string& name) {
   auto fail = [&](const std::string& what) { throw SampleError(name + ": " + what); };
   if (sample.text.find_first_not_of(' ') == std::string::npos)
@@ -77,10 +77,7 @@ void check_sample_at(const StyleSample& sample, const ModelInfo& info, double sp
   const ink::Box box = ink::bounds(sample.ink);
   if (!(box.width() > 0) || !(box.height() > 0)) fail("the ink has no width or no height");
   if (!(sample.x_height >= 0) || !std::isfinite(sample.x_height)) fail("a bad x-height");
-  PrepareOptions prep;
-  prep.x_height_mm = 1;
-  prep.spacing = spacing;
-  const Line line = prepare_line(sample.text, normalised_points(sample), prep);
+  const Line line = sample_line(sample, resampling);
   for (const auto& o : line.offsets)
     if (!std::isfinite(o[0]) || !std::isfinite(o[1])) fail("the ink cannot be normalised");
   const double chars = double(written_chars(sample.text));
@@ -177,15 +174,16 @@ std::string style_file_path(const std::string& name) {
   return styles_dir() + "/" + name + ".psstyle";
 }
 
-Line sample_line(const StyleSample& sample, double spacing) {
+Line sample_line(const StyleSample& sample, const Resampling& resampling) {
+  const NetworkPoints np = normalised_points(sample, resampling);
   PrepareOptions prep;
   prep.x_height_mm = 1;
-  prep.spacing = spacing;
-  return prepare_line(sample.text, normalised_points(sample), prep);
+  prep.spacing = np.spacing;
+  return prepare_line(sample.text, np.points, prep);
 }
 
 void check_sample(const StyleSample& sample, const ModelInfo& info) {
-  check_sample_at(sample, info, PrepareOptions{}.spacing, name_of(sample, 0));
+  check_sample_at(sample, info, Resampling{}, name_of(sample, 0));
 }
 
 AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSample>& samples,
@@ -213,9 +211,9 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
     throw ModelError(model_path + " is a style, not a network");
   const ModelInfo info = info_from_json(base.header, model_path);
   check_parameters(base, info, model_path);
-  const double spacing = model_spacing(base);
+  const Resampling resampling = model_resampling(base);
   for (size_t i = 0; i < samples.size(); ++i)
-    check_sample_at(samples[i], info, spacing, name_of(samples[i], i));
+    check_sample_at(samples[i], info, resampling, name_of(samples[i], i));
 
   // The split: held-out lines chosen by the seed, never trained on.
   std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + 7);
@@ -227,16 +225,11 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
   std::sort(held.begin(), held.end());
   std::sort(train.begin(), train.end());
 
-  PrepareOptions prep;
-  prep.x_height_mm = 1;
-  prep.spacing = spacing;
-  std::vector<Points> points(samples.size());
+  std::vector<NetworkPoints> points(samples.size());
   std::vector<Example> train_clean, held_clean;
-  for (size_t i = 0; i < samples.size(); ++i) points[i] = normalised_points(samples[i]);
-  for (size_t i : train)
-    train_clean.push_back(encode(prepare_line(samples[i].text, points[i], prep), info));
-  for (size_t i : held)
-    held_clean.push_back(encode(prepare_line(samples[i].text, points[i], prep), info));
+  for (size_t i = 0; i < samples.size(); ++i) points[i] = normalised_points(samples[i], resampling);
+  for (size_t i : train) train_clean.push_back(encode(sample_line(samples[i], resampling), info));
+  for (size_t i : held) held_clean.push_back(encode(sample_line(samples[i], resampling), info));
 
   // Rehearsal: a pool to draw each step's lines from, and a few more that never train, whose loss
   // says whether the network still writes pretraining-like text as well as it did.
@@ -254,8 +247,9 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
     }
     for (const StyleSample& s : lines) {
       if (!unknown_characters(info.alphabet, s.text).empty()) continue;
-      const Line line = prepare_line(s.text, normalised_points(s), prep);
-      if (!usable(line, prep)) continue;
+      const Line line = sample_line(s, resampling);
+      PrepareOptions limits;
+      if (!usable(line, limits)) continue;
       (rehearsal_guard.size() < kRehearsalGuard ? rehearsal_guard : rehearsal_pool)
           .push_back(encode(line, info));
     }
@@ -290,7 +284,8 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
       batch = train_clean;
     else
       for (size_t i : train)
-        batch.push_back(encode(jittered(samples[i].text, points[i], spacing, rng), info));
+        batch.push_back(
+            encode(jittered(samples[i].text, points[i].points, points[i].spacing, rng), info));
     for (size_t k = 0; k < options.rehearsal && !rehearsal_pool.empty(); ++k)
       batch.push_back(rehearsal_pool[rng() % rehearsal_pool.size()]);
     AdaptProgress p;
@@ -339,7 +334,7 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
   StyleFile style;
   style.name = options.style;
   style.base_fingerprint = model_fingerprint(base);
-  style.priming.line = prepare_line(samples[priming].text, points[priming], prep);
+  style.priming.line = sample_line(samples[priming], resampling);
   style.parameters = best_params;  // empty when the pretrained network stayed the best
   style.record = {{"base_model", model_path},
                   {"samples", samples.size()},

@@ -24,6 +24,7 @@
 #include "ink/ink.h"
 #include "synth/rnn/dataset.h"
 #include "synth/rnn/layout.h"
+#include "synth/rnn/resampling.h"
 
 namespace synth::rnn {
 
@@ -107,8 +108,9 @@ struct AdaptResult {
 // Checks one sample against the network's alphabet; throws SampleError.
 void check_sample(const StyleSample& sample, const ModelInfo& info);
 
-// The sample as the network reads it: x-heights, resampled `spacing` apart (model_spacing()).
-Line sample_line(const StyleSample& sample, double spacing);
+// The sample as the network reads it: x-heights, resampled as its training lines were
+// (model_resampling()).
+Line sample_line(const StyleSample& sample, const Resampling& resampling);
 
 // Post-trains the base network on `samples` and writes the style file (atomically: a killed or
 // cancelled run never leaves half a file). `progress` (may be empty) is called after every step.

@@ -20,8 +20,7 @@ class RnnEngine : public Engine {
       : path_(path),
         base_(load(path)),
         sampler_(base_, path),
-        spacing_(model_spacing(base_)),
-        points_per_second_(base_.header.value("points_per_second", 0.0)),
+        resampling_(model_resampling(base_)),
         threads_(std::max(1, threads)) {}
 
   std::string name() const override { return "rnn"; }
@@ -60,7 +59,7 @@ class RnnEngine : public Engine {
       if (styled->sampler) sampler = styled->sampler.get();
       style = styled->priming;
     } else {
-      style = load_style(options.style, sampler_.info(), spacing_);
+      style = load_style(options.style, sampler_.info(), resampling_);
     }
     const Priming* priming = style.line.offsets.empty() ? nullptr : &style;
     SampleOptions so;
@@ -86,8 +85,8 @@ class RnnEngine : public Engine {
 
     std::vector<ink::Ink> out;
     for (size_t i = 0; i < lines.size(); ++i) {
-      ink::Ink ink =
-          offsets_to_ink(sampled[i].offsets, options.x_height_mm, lines[i], points_per_second_);
+      ink::Ink ink = offsets_to_ink(sampled[i].offsets, options.x_height_mm, lines[i],
+                                    resampling_.points_per_second);
       place_on_baseline(ink, options.x_height_mm);
       out.push_back(std::move(ink));
     }
@@ -133,8 +132,7 @@ class RnnEngine : public Engine {
   std::string path_;
   ModelFile base_;
   Sampler sampler_;
-  double spacing_;
-  double points_per_second_;  // 0: the network was not trained on points sampled in time
+  Resampling resampling_;  // how the network's training lines were sampled
   int threads_;
   std::mutex styles_mutex_;
   std::map<std::string, std::pair<std::filesystem::file_time_type, std::shared_ptr<const Styled>>>

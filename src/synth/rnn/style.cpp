@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "ink/ink_json.h"
 #include "machine/profile.h"
 #include "synth/corpus/corpus.h"
 
@@ -39,15 +40,16 @@ std::string default_style_path() {
   return fs::exists(path) ? path : "";
 }
 
-Priming priming_from_ink(const ink::Ink& source, const ModelInfo& info, double spacing) {
+Priming priming_from_ink(const ink::Ink& source, const ModelInfo& info,
+                         const Resampling& resampling) {
   ink::Ink ink = source;
   corpus::normalize_line(ink, 1.0);  // offsets are in x-heights
-  const corpus::Record record = corpus::record_from_ink(ink);
+  const NetworkPoints np = network_points(ink, resampling);
   PrepareOptions prep;
   prep.x_height_mm = 1.0;
-  prep.spacing = spacing;
+  prep.spacing = np.spacing;
   Priming p;
-  p.line = prepare_line(source.text, record.points, prep);
+  p.line = prepare_line(source.text, np.points, prep);
   const std::string unknown = unknown_characters(info.alphabet, source.text);
   if (!unknown.empty())
     throw std::invalid_argument("the style's text has characters the network does not know: " +
@@ -57,7 +59,7 @@ Priming priming_from_ink(const ink::Ink& source, const ModelInfo& info, double s
   return p;
 }
 
-Priming load_style(const std::string& style, const ModelInfo& info, double spacing) {
+Priming load_style(const std::string& style, const ModelInfo& info, const Resampling& resampling) {
   if (style == "none") return {};
   std::string path = style.empty() ? default_style_path() : style;
   if (path.empty()) return {};
@@ -72,12 +74,16 @@ Priming load_style(const std::string& style, const ModelInfo& info, double spaci
     }
     path = shipped;
   }
-  const corpus::Record record = corpus::read_ink_json(path);
-  if (record.text.empty())
+  ink::Ink ink;  // read as ink, not as a corpus record, to keep its time stamps
+  try {
+    ink = ink::load_json(path);
+  } catch (const ink::FormatError& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  if (ink.text.empty())
     throw std::invalid_argument("the style file " + path +
                                 " has no \"text\": the network must know what it says");
-  ink::Ink ink = corpus::ink_from_record(record);
-  return priming_from_ink(ink, info, spacing);
+  return priming_from_ink(ink, info, resampling);
 }
 
 }  // namespace synth::rnn

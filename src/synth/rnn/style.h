@@ -6,6 +6,7 @@
 
 #include "ink/ink.h"
 #include "synth/rnn/layout.h"
+#include "synth/rnn/resampling.h"
 #include "synth/rnn/sampler.h"
 
 namespace synth::rnn {
@@ -24,11 +25,13 @@ std::string default_style_path();
 // `style`: "" for the default style (no priming if none is shipped), "none" for no priming, a
 // path to an ink JSON file with its "text", or the name of a shipped style. Throws
 // std::invalid_argument (unknown style, a style whose text the network cannot read) or
-// std::runtime_error (a broken file). `spacing`: the network's resampling spacing in x-heights
-// (model_spacing() of its file), so the priming line has the point density it was trained on.
-Priming load_style(const std::string& style, const ModelInfo& info, double spacing = 0.12);
+// std::runtime_error (a broken file). `resampling`: how the network's training lines were sampled
+// (model_resampling() of its file), so the priming line has the point density it learnt from.
+Priming load_style(const std::string& style, const ModelInfo& info,
+                   const Resampling& resampling = {});
 
 // Ink in any units to a priming line: baseline at 0, scaled to an x-height of 1.
-Priming priming_from_ink(const ink::Ink& source, const ModelInfo& info, double spacing = 0.12);
+Priming priming_from_ink(const ink::Ink& source, const ModelInfo& info,
+                         const Resampling& resampling = {});
 
 }  // namespace synth::rnn

@@ -36,19 +36,6 @@ std::string model_fingerprint(const ModelFile& model) {
   return hex;
 }
 
-double model_spacing(const ModelFile& model) {
-  const nlohmann::json& h = model.header;
-  if (h.contains("training") && h["training"].is_object() && h["training"].contains("corpus") &&
-      h["training"]["corpus"].is_object()) {
-    const nlohmann::json& c = h["training"]["corpus"];
-    if (c.contains("spacing_x_heights") && c["spacing_x_heights"].is_number()) {
-      const double s = c["spacing_x_heights"].get<double>();
-      if (s > 0 && s < 10) return s;
-    }
-  }
-  return PrepareOptions{}.spacing;
-}
-
 void save_style_file(const StyleFile& style, const std::string& path) {
   ModelFile file;
   file.header = {{"kind", "style"},

@@ -34,9 +34,4 @@ StyleFile load_style_file(const std::string& path, const ModelFile& base);
 // The base network with the style's parameters in place of its own.
 ModelFile apply_style(const ModelFile& base, const StyleFile& style);
 
-// The resampling spacing (x-heights) the network was trained with (its header's corpus record;
-// 0.12, the PrepareOptions default, for a file without one). Samples and priming lines must be
-// prepared with it, or their point density (the network's notion of speed) is off.
-double model_spacing(const ModelFile& model);
-
 }  // namespace synth::rnn

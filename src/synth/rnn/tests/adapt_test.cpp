@@ -130,7 +130,7 @@ TEST(Adapt, EarlyStopKeepsTheBestHeldOutParameters) {
   const ModelInfo info = info_from_json(base.header, model);
   ASSERT_EQ(r.heldout_samples.size(), 1u);
   const StyleSample held = samples(kTexts, 1).at(r.heldout_samples[0]);
-  const double loss = torch_loss(adapted, {encode(sample_line(held, model_spacing(base)), info)});
+  const double loss = torch_loss(adapted, {encode(sample_line(held, model_resampling(base)), info)});
   EXPECT_NEAR(loss, r.heldout_after, 1e-4);
 }
 
@@ -249,7 +249,7 @@ TEST(Adapt, L2SpIsZeroAtThePretrainedWeightsAndHoldsThemBack) {
   const ModelInfo info = info_from_json(base.header, "tiny");
   std::vector<Example> batch;
   for (const StyleSample& s : samples(kTexts, 1))
-    batch.push_back(encode(sample_line(s, model_spacing(base)), info));
+    batch.push_back(encode(sample_line(s, model_resampling(base)), info));
   const std::vector<std::string> names = {"out_w", "out_b"};
   auto moved = [&](double lambda) {
     FineTuner tuner(base, names, 1e-2, 3.0, 1);
