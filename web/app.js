@@ -4,9 +4,28 @@
 const $ = (sel) => document.querySelector(sel);
 const $$ = (sel) => Array.from(document.querySelectorAll(sel));
 
+// The server's per-launch secret (docs/web.md, "Security"). Opening the address `penscript serve`
+// printed (with ?token=) left it in a cookie no script can read; the page asks for it once and
+// sends it as a header, which a page of another site cannot add to a request.
+let tokenPromise = null;
+function apiToken() {
+  if (!tokenPromise) {
+    tokenPromise = fetch('/api/session').then(async (res) => {
+      if (!res.ok) {
+        tokenPromise = null;
+        const data = await res.json().catch(() => ({}));
+        throw new Error(data.error || 'open the address penscript serve printed (with ?token=)');
+      }
+      return (await res.json()).token;
+    });
+  }
+  return tokenPromise;
+}
+
 async function api(path, body, method) {
-  const opts = body === undefined ? {method: method || 'GET'} : {
-    method: method || 'POST', headers: {'Content-Type': 'application/json'}, body: JSON.stringify(body)};
+  const headers = {'X-Penscript-Token': await apiToken()};
+  const opts = body === undefined ? {method: method || 'GET', headers} : {
+    method: method || 'POST', headers: {...headers, 'Content-Type': 'application/json'}, body: JSON.stringify(body)};
   const res = await fetch('/api/' + path, opts);
   let data = {};
   try { data = await res.json(); } catch (e) { /* empty body */ }
@@ -203,7 +222,7 @@ function showStatus(s) {
 }
 
 async function refreshStatus() {
-  try { showStatus(await api('status')); } catch (e) { $('#conn').textContent = 'server unreachable'; }
+  try { showStatus(await api('status')); } catch (e) { $('#conn').textContent = 'server unreachable'; message(e.message, true); }
 }
 
 // ---- machine page

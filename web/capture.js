@@ -180,11 +180,8 @@ const capture = (() => {
     } catch (e) { sayList(e.message, true); }
   }
 
-  async function apiDelete(path) {
-    const res = await fetch('/api/' + path, { method: 'DELETE' });
-    const data = await res.json().catch(() => ({}));
-    if (!res.ok) throw new Error(data.error || res.statusText);
-    return data;
+  function apiDelete(path) {
+    return api(path, undefined, 'DELETE');  // app.js: with the server's secret
   }
 
   // The Write page's style menu: the network post-trained on a style (adapt.js), and the network

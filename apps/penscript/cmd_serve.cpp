@@ -1,6 +1,8 @@
 // penscript serve: the local web UI and its JSON API, with the virtual machine attached unless a
 // serial port is given.
+#include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
 #include <thread>
 
@@ -19,14 +21,29 @@ int run_serve(const server::ServerOptions& options) {
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
   server::Server srv(options);
-  int port = srv.start();
-  std::cout << "penscript serve: http://"
-            << (options.bind_host == "0.0.0.0" ? "localhost" : options.bind_host) << ":" << port
-            << "/  (" << (options.serial_port.empty() ? "virtual machine" : options.serial_port)
-            << ")" << std::endl;
+  srv.start();
+  // The address holds the secret every request must carry (docs/web.md, "Security"); it is new at
+  // each start, so only someone who can read this output can drive the machine.
+  std::cout << "penscript serve: " << srv.url() << "  ("
+            << (options.serial_port.empty() ? "virtual machine" : options.serial_port) << ")"
+            << std::endl;
+  const std::string& host = options.bind_host;
+  if (host != "127.0.0.1" && host != "localhost" && host != "::1") {
+    std::cout << "penscript serve: listening on " << host
+              << ", beyond this computer: anyone who can see the token above can drive the "
+                 "machine, and it travels unencrypted (plain HTTP)"
+              << std::endl;
+  }
   int sig = 0;
   sigwait(&signals, &sig);
   std::cout << "penscript serve: stopping" << std::endl;
+  // Stopping lifts the pen first (Server::stop); should a request handler never return, the
+  // process still ends rather than ignore the signal.
+  std::thread([] {
+    std::this_thread::sleep_for(std::chrono::seconds(10));
+    std::cerr << "penscript serve: did not stop within 10 s; exiting" << std::endl;
+    std::_Exit(3);
+  }).detach();
   srv.stop();
   return 0;
 }

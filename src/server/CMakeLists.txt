@@ -3,14 +3,15 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(SQLite3 REQUIRED)
 
 # The parts of the server with no machine behind them: request guards, events, storage, the Z fit.
-add_library(penscript_server_base http_guard.cpp event_hub.cpp store.cpp z_fit.cpp samples.cpp)
+add_library(penscript_server_base http_guard.cpp access_token.cpp json_limits.cpp event_hub.cpp
+                                  store.cpp z_fit.cpp samples.cpp)
 target_include_directories(penscript_server_base PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(penscript_server_base PUBLIC SQLite::SQLite3 penscript_machine Threads::Threads
                                             penscript_ink PRIVATE penscript_corpus
                                             nlohmann_json::nlohmann_json penscript_warnings)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/session.cpp)
-  add_library(penscript_server server.cpp session.cpp drawing_library.cpp drawing_pages.cpp
+  add_library(penscript_server server.cpp request_policy.cpp session.cpp drawing_library.cpp drawing_pages.cpp
                               styles.cpp adapt_job.cpp)
   target_link_libraries(penscript_server PUBLIC penscript_server_base PkgConfig::HTTPLIB
                         nlohmann_json::nlohmann_json penscript_link penscript_vm penscript_text
@@ -19,10 +20,11 @@ endif()
 
 if(BUILD_TESTING)
   penscript_test(server_base_tests SOURCES tests/http_guard_test.cpp tests/store_test.cpp
-                 tests/z_fit_test.cpp tests/samples_test.cpp LIBS penscript_server_base)
+                 tests/z_fit_test.cpp tests/samples_test.cpp tests/secret_and_json_test.cpp
+                 LIBS penscript_server_base)
   if(TARGET penscript_server)
     penscript_test(server_api_tests SOURCES tests/api_test.cpp tests/interrupted_test.cpp
-                   LIBS penscript_server)
+                   tests/request_policy_test.cpp LIBS penscript_server)
     penscript_test(server_drawing_tests SOURCES tests/drawing_api_test.cpp LIBS penscript_server)
     penscript_test(server_styles_api_tests SOURCES tests/styles_api_test.cpp LIBS penscript_server)
   endif()
@@ -66,3 +68,4 @@ penscript_browser_test(browser_capture capture.test.mjs 300)
 if(TARGET penscript_rnn)
   penscript_browser_test(browser_adapt adapt.test.mjs 600)
 endif()
+

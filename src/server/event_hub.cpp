@@ -12,8 +12,21 @@ bool EventHub::is_snapshot(const std::string& type) {
 uint64_t EventHub::subscribe() {
   std::lock_guard<std::mutex> lock(mutex_);
   uint64_t id = next_subscriber_++;
+  // Ids grow, so the map's first entry is the oldest stream.
+  while (!queues_.empty() && queues_.size() >= max_subscribers_) queues_.erase(queues_.begin());
   queues_[id];
+  changed_.notify_all();  // an ended stream's wait returns at once
   return id;
+}
+
+void EventHub::set_max_subscribers(size_t n) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  max_subscribers_ = n > 0 ? n : 1;
+}
+
+bool EventHub::active(uint64_t subscriber) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return !closed_ && queues_.count(subscriber) > 0;
 }
 
 void EventHub::unsubscribe(uint64_t subscriber) {

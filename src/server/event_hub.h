@@ -20,8 +20,14 @@ class EventHub {
     std::string json;  // the data, one line of JSON
   };
 
+  // At most `max_subscribers` streams are open at once: a new one past it ends the oldest, so
+  // open streams cannot take every connection the server has (issue 21).
+  void set_max_subscribers(size_t n);
   // A subscriber's id; events published after subscribe() are delivered to it.
   uint64_t subscribe();
+  // False once the subscriber was ended (by a newer one past the limit, or unsubscribe) or the
+  // hub closed: its stream should end.
+  bool active(uint64_t subscriber) const;
   void unsubscribe(uint64_t subscriber);
   // "position", "job" and "status" are snapshots of the whole state: a new one replaces any of
   // its type still waiting for a subscriber. Every other event is delivered.
@@ -34,6 +40,7 @@ class EventHub {
 
  private:
   static constexpr size_t kMaxBacklog = 256;
+  size_t max_subscribers_ = 8;
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::map<uint64_t, std::deque<Event>> queues_;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api_error.h"
+#include "json_limits.h"
 
 namespace server {
 
@@ -23,7 +24,12 @@ inline void send_error(httplib::Response& res, int status, const std::string& me
 
 inline nlohmann::json parse_body(const httplib::Request& req) {
   if (req.body.empty()) return nlohmann::json::object();
-  nlohmann::json body = nlohmann::json::parse(req.body, nullptr, false);
+  nlohmann::json body;
+  try {
+    body = parse_untrusted_json(req.body);
+  } catch (const JsonTooDeep& e) {
+    throw ApiError(400, std::string("the request body is refused: ") + e.what());
+  }
   if (body.is_discarded()) throw ApiError(400, "the request body is not valid JSON");
   if (!body.is_object()) throw ApiError(400, "the request body must be a JSON object");
   return body;

@@ -9,12 +9,14 @@
 #include <sstream>
 #include <thread>
 
+#include "access_token.h"
 #include "adapt_job.h"
 #include "api_error.h"
 #include "drawing_library.h"
 #include "event_hub.h"
 #include "http_json.h"
 #include "machine/profile.h"
+#include "request_policy.h"
 #include "session.h"
 #include "store.h"
 #include "styles.h"
@@ -25,7 +27,7 @@ using nlohmann::json;
 
 struct Server::Impl {
   ServerOptions options;
-  GuardConfig guard;
+  RequestPolicy policy;
   httplib::Server http;
   std::unique_ptr<Store> store;
   EventHub hub;
@@ -65,6 +67,21 @@ std::string content_type_for(const std::string& path) {
 }  // namespace
 
 void Server::Impl::serve_static(const httplib::Request& req, httplib::Response& res) {
+  // The start-up address carries the secret: it becomes a cookie only this server's pages send
+  // (HttpOnly: no script reads it; SameSite=Strict: no other site's link or form carries it), and
+  // the address is cleaned of it so it stays out of the history and the address bar.
+  if (req.has_param("token")) {
+    if (!same_secret(req.get_param_value("token"), policy.token)) {
+      return send_error(res, 403,
+                        "that is not this server's token: open the address "
+                        "penscript serve printed at start");
+    }
+    res.set_header("Set-Cookie", token_cookie_name(policy.guard.port) + "=" + policy.token +
+                                     "; Path=/; HttpOnly; SameSite=Strict");
+    res.set_header("Cache-Control", "no-store");
+    res.set_redirect(req.path, 303);
+    return;
+  }
   const std::string rel = safe_static_path(req.path);
   if (rel.empty()) return send_error(res, 404, "no such file");
   std::ifstream in(options.web_root + "/" + rel, std::ios::binary);
@@ -76,28 +93,13 @@ void Server::Impl::serve_static(const httplib::Request& req, httplib::Response& 
 }
 
 void Server::Impl::routes() {
-  // Every request must name us in Host (DNS rebinding fails); every request that changes anything
-  // must come from our own page or from no page at all, and carry JSON (a cross-site form can't).
+  // Everything request_policy.h checks is decided here, before httplib reads any of the body; a
+  // refusal ends the connection (one request per connection, set in the constructor).
   http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    if (!host_allowed(req.get_header_value("Host"), guard)) {
-      send_error(res, 403, "this server only answers requests addressed to localhost");
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    if (req.method != "GET" && req.method != "HEAD") {
-      if (!origin_allowed(req.get_header_value("Origin"), guard)) {
-        send_error(res, 403, "requests from other web sites may not drive the machine");
-        return httplib::Server::HandlerResponse::Handled;
-      }
-      // This runs before the body is read, so the headers say whether there is one and how big.
-      const uint64_t length = req.get_header_value<uint64_t>("Content-Length");
-      const bool has_body = length > 0 || req.has_header("Transfer-Encoding");
-      const std::string type = req.get_header_value("Content-Type");
-      if (has_body && type.rfind("application/json", 0) != 0) {
-        send_error(res, 415, "send the request as application/json");
-        return httplib::Server::HandlerResponse::Handled;
-      }
-    }
-    return httplib::Server::HandlerResponse::Unhandled;
+    const Refusal refusal = check_request(req, policy);
+    if (!refusal) return httplib::Server::HandlerResponse::Unhandled;
+    send_error(res, refusal.status, refusal.message);
+    return httplib::Server::HandlerResponse::Handled;
   });
   http.set_error_handler([this](const httplib::Request& req, httplib::Response& res) {
     if (res.body.empty()) {
@@ -136,6 +138,9 @@ void Server::Impl::routes() {
     });
   };
 
+  // The page's own script asks for the secret once (its cookie proves it opened the start-up
+  // address) and sends it as a header; another site's page cannot read this answer.
+  get("/api/session", [this] { return json{{"token", policy.token}}; });
   get("/api/status", [this] { return session->status(); });
   get("/api/engines", [this] { return session->engines(); });
   get("/api/ports", [this] { return json{{"ports", session->ports()}}; });
@@ -195,7 +200,7 @@ void Server::Impl::routes() {
           }
           // A comment line keeps the connection alive and notices a browser that went away.
           static const char ping[] = ": ping\n\n";
-          if (!http.is_running()) return false;
+          if (!http.is_running() || !hub.active(sub)) return false;
           return sink.write(ping, sizeof ping - 1);
         },
         [this, sub](bool) { hub.unsubscribe(sub); });
@@ -213,10 +218,28 @@ Server::Server(ServerOptions options) : impl_(std::make_unique<Impl>()) {
   impl_->styles = std::make_unique<Styles>(
       *impl_->store, impl_->hub,
       [a = impl_->adapt.get()](const std::string& s) { return a->adapted(s); });
-  impl_->http.set_payload_max_length(
-      std::max(impl_->options.max_body_bytes, impl_->upload_body_limit()));
-  impl_->http.set_read_timeout(10, 0);
-  impl_->routes();
+  Impl& d = *impl_;
+  d.hub.set_max_subscribers(d.options.max_event_streams);
+  d.policy.token = d.options.token.empty() ? make_access_token() : d.options.token;
+  d.policy.max_body_bytes = d.options.max_body_bytes;
+  d.policy.max_upload_bytes = d.upload_body_limit();
+  d.policy.upload_too_large = "the upload is too large: drawings may be at most " +
+                              std::to_string(d.options.max_drawing_bytes) + " bytes";
+  d.http.set_payload_max_length(std::max(d.options.max_body_bytes, d.upload_body_limit()));
+  // One request per connection: a refused request's unread body can never be taken for the next
+  // request (request smuggling). Connections on 127.0.0.1 cost next to nothing to open again.
+  d.http.set_keep_alive_max_count(1);
+  d.http.set_read_timeout(d.options.socket_timeout_s, 0);
+  d.http.set_write_timeout(d.options.socket_timeout_s, 0);
+  const size_t threads = d.options.worker_threads;
+  d.http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+  d.http.set_default_headers({
+      {"Content-Security-Policy", "default-src 'self'; frame-ancestors 'none'"},
+      {"X-Content-Type-Options", "nosniff"},
+      {"X-Frame-Options", "DENY"},
+      {"Referrer-Policy", "no-referrer"},
+  });
+  d.routes();
 }
 
 Server::~Server() {
@@ -235,7 +258,7 @@ int Server::start() {
                              std::to_string(d.options.port) +
                              " (is another penscript serve running?)");
   }
-  d.guard = GuardConfig{d.options.bind_host, d.bound_port};
+  d.policy.guard = GuardConfig{d.options.bind_host, d.bound_port};
   d.session->start();
   d.thread = std::thread([&d] { d.http.listen_after_bind(); });
   return d.bound_port;
@@ -246,12 +269,25 @@ void Server::run() {
   if (impl_->thread.joinable()) impl_->thread.join();
 }
 
+const std::string& Server::token() const {
+  return impl_->policy.token;
+}
+
+std::string Server::url() const {
+  const std::string& host = impl_->options.bind_host;
+  const bool any = host == "0.0.0.0" || host == "::";
+  return "http://" + (any ? std::string("localhost") : host) + ":" +
+         std::to_string(impl_->bound_port) + "/?token=" + impl_->policy.token;
+}
+
 void Server::stop() {
   Impl& d = *impl_;
   d.hub.close();
+  // The machine first: a running job is stopped with the pen lifted even if a request handler
+  // is still busy (the HTTP threads are joined after).
+  if (d.session) d.session->shutdown();
   if (d.http.is_running()) d.http.stop();
   if (d.thread.joinable()) d.thread.join();
-  if (d.session) d.session->shutdown();
 }
 
 }  // namespace server

@@ -69,13 +69,13 @@ test('post-train a style from the Styles page', { timeout: 560000 }, async (t) =
     t.skip('this penscript has no network (built without libtorch)');
     return;
   }
-  const { child, url } = await startServer({ dir: data, env: { PENSCRIPT_DATA: data, ASAN_OPTIONS: 'detect_leaks=0' } });
+  const { child, url, startUrl } = await startServer({ dir: data, env: { PENSCRIPT_DATA: data, ASAN_OPTIONS: 'detect_leaks=0' } });
   const browser = await launchBrowser();
   try {
     const page = await (await browser.newContext({ viewport: { width: 1280, height: 860 } })).newPage();
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(url);
+    await page.goto(startUrl);
     await page.click('button[data-page="styles"]');
     await page.selectOption('#cap-style', { label: 'New style…' });
     await page.fill('#cap-new-name', 'test-hand');

@@ -15,7 +15,7 @@ test('capture a line of handwriting in the browser', { timeout: 240000 }, async 
     t.skip('needs PENSCRIPT_BIN and Debian chromium');
     return;
   }
-  const { child, url } = await startServer({ prefix: 'penscript-capture-' });
+  const { child, url, startUrl } = await startServer({ prefix: 'penscript-capture-' });
   const browser = await launchBrowser();
   try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 860 } });
@@ -23,7 +23,7 @@ test('capture a line of handwriting in the browser', { timeout: 240000 }, async 
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
     page.on('dialog', (d) => d.accept());
-    await page.goto(url);
+    await page.goto(startUrl);
     await page.click('button[data-page="styles"]');
     await page.selectOption('#cap-style', { label: 'New style…' });
     await page.fill('#cap-new-name', 'test-hand');
@@ -63,7 +63,7 @@ test('capture a line of handwriting in the browser', { timeout: 240000 }, async 
     const again = await context.newPage();
     again.on('pageerror', (e) => errors.push(e.message));
     again.on('dialog', (d) => d.accept());
-    await again.goto(url);
+    await again.goto(startUrl);
     await again.click('button[data-page="styles"]');
     await again.waitForSelector('#cap-recover:not([hidden])');
     assert.match(await again.textContent('#cap-recover-text'), /unsaved line of the style "test-hand"/);

@@ -32,13 +32,13 @@ test('place a signature under a letter and write both', { timeout: 280000 }, asy
     t.skip('needs PENSCRIPT_BIN and Debian chromium');
     return;
   }
-  const { child, url, dir } = await startServer({ prefix: 'penscript-ui-drawing-' });
+  const { child, url, startUrl, dir } = await startServer({ prefix: 'penscript-ui-drawing-' });
   const browser = await launchBrowser();
   try {
     const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(url);
+    await page.goto(startUrl);
     await page.fill('#text', 'Thank you,\nAda');
     await page.click('#btn-preview');
     await page.waitForFunction(() => /2 line\(s\)/.test(document.querySelector('#preview-info').textContent),
@@ -57,9 +57,8 @@ test('place a signature under a letter and write both', { timeout: 280000 }, asy
     assert.equal(x0, 12, 'at the left margin');
     // 8 mm under the handwriting's lowest point, as the server reports it for the text alone.
     const textBottom = await page.evaluate(async () => {
-      const res = await fetch('/api/preview', { method: 'POST', headers: { 'Content-Type': 'application/json' },
-                                                body: JSON.stringify({ ...writeRequest(), drawings: [] }) });
-      return (await res.json()).pages[0].text_box[3];
+      const res = await api('preview', { ...writeRequest(), drawings: [] });
+      return res.pages[0].text_box[3];
     });
     assert.ok(Math.abs(y0 - (textBottom + 8)) < 0.11, `under the text (${y0} mm, the text ends at ${textBottom} mm)`);
     assert.ok(Math.abs(first.x - x0) < 0.11 && Math.abs(first.y - y0) < 0.11,

@@ -14,7 +14,9 @@ export const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
 export const canRun = () => Boolean(penscript) && existsSync(chromiumPath);
 
 // Starts `penscript serve` with its database in `dir` (default: a new temporary folder named
-// after `prefix`) and `env` added to the environment; resolves { child, url, dir }.
+// after `prefix`) and `env` added to the environment; resolves { child, url, startUrl, token,
+// port, dir }: `startUrl` is the address it printed, with the per-launch secret (?token=), which
+// a page must open first; `url` is the plain address it then shows.
 export function startServer({ prefix = 'penscript-ui-', dir, env } = {}) {
   const where = dir || mkdtempSync(path.join(tmpdir(), prefix));
   const child = spawn(penscript, ['serve', '--http-port', '0', '--vm-speed', '400', '--db', path.join(where, 'ui.db')],
@@ -31,8 +33,12 @@ export function startServer({ prefix = 'penscript-ui-', dir, env } = {}) {
     }, 150000);
     child.stdout.on('data', (d) => {
       out += d;
-      const m = out.match(/http:\/\/[^\s]+:(\d+)\//);
-      if (m) { clearTimeout(timer); resolve({ child, url: `http://127.0.0.1:${m[1]}/`, dir: where }); }
+      const m = out.match(/http:\/\/[^\s]+:(\d+)\/\?token=([0-9a-f]+)/);
+      if (m) {
+        clearTimeout(timer);
+        const url = `http://127.0.0.1:${m[1]}/`;
+        resolve({ child, url, startUrl: `${url}?token=${m[2]}`, token: m[2], port: Number(m[1]), dir: where });
+      }
     });
     child.on('exit', (code) => reject(new Error(`serve exited ${code}: ${stderr}`)));
   });

@@ -14,13 +14,13 @@ test('write on the virtual machine from the browser', { timeout: 240000 }, async
     t.skip('needs PENSCRIPT_BIN and Debian chromium');
     return;
   }
-  const { child, url, dir } = await startServer({ prefix: 'penscript-ui-' });
+  const { child, url, startUrl, dir } = await startServer({ prefix: 'penscript-ui-' });
   const browser = await launchBrowser();
   try {
     const page = await browser.newPage({ viewport: { width: 1280, height: 860 } });
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(url);
+    await page.goto(startUrl);
     await page.fill('#text', 'Hello, browser.\nSecond line.');
     await page.click('#btn-preview');
     // The page previews its start-up text by itself; wait for the preview of what we typed.

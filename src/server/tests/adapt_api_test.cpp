@@ -25,6 +25,7 @@
 #include "synth/rnn/rnn_engine.h"
 #include "synth/rnn/style_file.h"
 #include "synth/rnn/trainer.h"
+#include "test_token.h"
 
 namespace {
 
@@ -82,6 +83,7 @@ class AdaptEvents {
     std::future<void> ready = subscribed.get_future();
     thread_ = std::thread([this, port, p = std::move(subscribed)]() mutable {
       httplib::Client c("127.0.0.1", port);
+      server::test::authorize(c);
       c.set_read_timeout(300, 0);
       std::string buffer;
       bool told = false;
@@ -161,6 +163,7 @@ class AdaptApiTest : public ::testing::Test {
     setenv("PENSCRIPT_DATA", data_.c_str(), 1);
     server::ServerOptions o;
     o.port = 0;
+    o.token = server::test::kToken;
     o.vm_speed = 400;
     o.database = (data_ / "test.db").string();
     server_ = new server::Server(o);
@@ -174,6 +177,7 @@ class AdaptApiTest : public ::testing::Test {
 
   json request(const std::string& method, const std::string& path, const json& body, int expect) {
     httplib::Client c("127.0.0.1", port_);
+    server::test::authorize(c);
     c.set_read_timeout(120, 0);
     httplib::Result r =
         method == "GET" ? c.Get(path) : c.Post(path, body.dump(), "application/json");

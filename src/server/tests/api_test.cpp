@@ -10,6 +10,7 @@
 
 #include "server/server.h"
 #include "server/store.h"
+#include "test_token.h"
 
 namespace {
 
@@ -22,6 +23,7 @@ class ApiTest : public ::testing::Test {
     std::remove(db_path_.c_str());
     server::ServerOptions o;
     o.port = 0;
+    o.token = server::test::kToken;
     o.vm_speed = 400;
     o.database = db_path_;
     o.max_text_chars = 200;
@@ -36,6 +38,7 @@ class ApiTest : public ::testing::Test {
 
   httplib::Client client() {
     httplib::Client c("127.0.0.1", port_);
+    server::test::authorize(c);
     c.set_read_timeout(60, 0);
     return c;
   }

@@ -16,6 +16,7 @@
 
 #include "server/server.h"
 #include "server/store.h"
+#include "test_token.h"
 
 namespace {
 
@@ -35,6 +36,7 @@ class DrawingApiTest : public ::testing::Test {
     std::remove(db_path_.c_str());
     server::ServerOptions o;
     o.port = 0;
+    o.token = server::test::kToken;
     o.vm_speed = 400;
     o.database = db_path_;
     o.max_body_bytes = 64 * 1024;
@@ -55,6 +57,7 @@ class DrawingApiTest : public ::testing::Test {
 
   httplib::Client client() {
     httplib::Client c("127.0.0.1", port_);
+    server::test::authorize(c);
     c.set_read_timeout(60, 0);
     return c;
   }

@@ -14,6 +14,7 @@
 #include "machine/transform.h"
 #include "server/server.h"
 #include "server/store.h"
+#include "test_token.h"
 
 namespace {
 
@@ -42,6 +43,7 @@ class Interrupted : public ::testing::Test {
   void start() {
     server::ServerOptions o;
     o.port = 0;
+    o.token = server::test::kToken;
     o.vm_speed = 400;
     o.database = db_;
     server_ = std::make_unique<server::Server>(o);
@@ -49,6 +51,7 @@ class Interrupted : public ::testing::Test {
   }
   json get(const std::string& path) {
     httplib::Client c("127.0.0.1", port_);
+    server::test::authorize(c);
     c.set_read_timeout(60, 0);
     auto r = c.Get(path);
     EXPECT_TRUE(r) << path;
@@ -58,6 +61,7 @@ class Interrupted : public ::testing::Test {
   }
   json post(const std::string& path, const json& body, int expect) {
     httplib::Client c("127.0.0.1", port_);
+    server::test::authorize(c);
     c.set_read_timeout(60, 0);
     auto r = c.Post(path, body.dump(), "application/json");
     EXPECT_TRUE(r) << path;

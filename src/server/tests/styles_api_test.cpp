@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server/server.h"
+#include "test_token.h"
 
 namespace {
 
@@ -45,6 +46,7 @@ class StylesApiTest : public ::testing::Test {
     std::remove(db_path_.c_str());
     server::ServerOptions o;
     o.port = 0;
+    o.token = server::test::kToken;
     o.vm_speed = 400;
     o.database = db_path_;
     server_ = new server::Server(o);
@@ -57,6 +59,7 @@ class StylesApiTest : public ::testing::Test {
 
   json request(const char* method, const std::string& path, const json* body, int expect) {
     httplib::Client c("127.0.0.1", port_);
+    server::test::authorize(c);
     c.set_read_timeout(120, 0);
     httplib::Result r = std::string(method) == "GET" ? c.Get(path)
                         : std::string(method) == "DELETE"
@@ -112,6 +115,7 @@ TEST_F(StylesApiTest, CaptureStoreListExportImportRoundTrip) {
   EXPECT_EQ(listed["samples"][0]["ink"]["text"], text);
 
   httplib::Client c("127.0.0.1", port_);
+  server::test::authorize(c);
   auto exported = c.Get("/api/samples/export?style=ada");
   ASSERT_TRUE(exported);
   ASSERT_EQ(exported->status, 200) << exported->body;
