@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <utility>
 
 #include "ink/ink_json.h"
+#include "json_limits.h"
 #include "synth/corpus/corpus.h"
 
 namespace server {
@@ -97,6 +99,20 @@ void check_sample(const ink::Ink& ink, const SampleRules& rules) {
                       " characters; a sample is one line of at most " +
                       std::to_string(rules.max_text_chars));
   }
+  for (const ink::Stroke& stroke : ink.strokes) {
+    for (const ink::Point& p : stroke) {
+      if (!(std::fabs(p.x) <= rules.max_abs_mm && std::fabs(p.y) <= rules.max_abs_mm)) {
+        char where[128];
+        std::snprintf(where, sizeof where,
+                      "a point at (%g, %g) mm is off any page; a line's points are within %g mm "
+                      "of the origin",
+                      p.x, p.y, rules.max_abs_mm);
+        throw SampleError(where);
+      }
+      if (!(std::fabs(p.t) <= rules.max_abs_s))
+        throw SampleError("a point's time is not a time within the line");
+    }
+  }
   const size_t points = ink::point_count(ink);
   if (points == 0) throw SampleError("the canvas is empty: write the line, then save it");
   size_t letters = 0;
@@ -160,7 +176,12 @@ std::vector<ink::Ink> read_sample_file(const std::string& file_name, const std::
     synth::corpus::normalize_line(ink, 2.5);
     return {ink};
   }
-  json doc = json::parse(content, nullptr, false);
+  json doc;
+  try {
+    doc = parse_untrusted_json(content);
+  } catch (const JsonTooDeep& e) {
+    throw SampleError(file_name + ": " + e.what());
+  }
   if (doc.is_discarded())
     throw SampleError(file_name + ": neither ink JSON nor IAM-OnDB XML (not valid JSON)");
   std::vector<ink::Ink> lines;

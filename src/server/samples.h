@@ -22,6 +22,10 @@ struct SampleRules {
   size_t min_points = 10;          // in all, whatever the text
   double min_points_per_char = 2;  // per character that is not a space
   size_t max_points = 20000;       // ~5 minutes of a 60 Hz pen: not one line any more
+  // How far from the origin a point may be, in mm, and how late, in s: a line on a canvas or a
+  // page, not 1e306 (which becomes inf in any width, and in the stored JSON).
+  double max_abs_mm = 10000;
+  double max_abs_s = 1e6;
   // Width / (height * characters): how wide each character is, in heights of the line's ink. Real
   // lines measure 0.15-0.9 (narrow "ill." to capitals); outside [min, max] the ink cannot be the
   // text: a fraction of the line was written, or a flat scribble.

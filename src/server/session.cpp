@@ -95,6 +95,31 @@ struct Plan {
   std::vector<ink::Box> text_boxes;  // the handwriting's extent on each page
 };
 
+// What of a write request is kept (the store's job and the journal): the fields plan() reads,
+// after it accepted them, and nothing else a client sent along.
+json request_record(const json& body) {
+  static const char* const kFields[] = {"text",  "engine",  "style",       "bias",
+                                        "size",  "page",    "margin",      "seed",
+                                        "align", "shaping", "line_spacing"};
+  static const char* const kPlacement[] = {"id", "at", "scale", "fit", "rotate", "page", "order"};
+  json kept = json::object();
+  for (const char* key : kFields) {
+    if (body.contains(key) && !body[key].is_null()) kept[key] = body[key];
+  }
+  if (body.contains("drawings") && body["drawings"].is_array()) {
+    json placements = json::array();
+    for (const json& d : body["drawings"]) {
+      json p = json::object();
+      for (const char* key : kPlacement) {
+        if (d.is_object() && d.contains(key)) p[key] = d[key];
+      }
+      placements.push_back(std::move(p));
+    }
+    kept["drawings"] = std::move(placements);
+  }
+  return kept;
+}
+
 bool blank(const std::string& text) {
   return text.find_first_not_of(" \t\r\n") == std::string::npos;
 }
@@ -643,10 +668,10 @@ json Session::write(const json& request) {
   d.require_idle_connection();
   size_t total = 0;
   for (const PageJob& pj : plan.pages) total += pj.job.moves.size();
-  const int64_t id = d.store.add_job(request.dump(), static_cast<int64_t>(total));
+  json source = request_record(request);
+  const int64_t id = d.store.add_job(source.dump(), static_cast<int64_t>(total));
   d.store.update_job(id, "running", 0);
   // Journaled first, so that wherever it stops it can be resumed.
-  json source = request;
   source["store_job"] = id;
   std::vector<machine::Job> jobs;
   for (size_t i = 0; i < plan.pages.size(); ++i) {

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 
@@ -9,6 +10,7 @@
 #include "event_hub.h"
 #include "http_json.h"
 #include "ink/ink_json.h"
+#include "machine/profile.h"
 #include "samples.h"
 #include "store.h"
 #include "synth/engine.h"
@@ -43,6 +45,39 @@ ink::Ink stored_ink(const SampleRecord& rec) {
   ink::Ink ink = ink::from_json(rec.ink_json);
   ink.text = rec.text;
   return ink;
+}
+
+// A style named over the API, as the engine is to read it. Names only: for the network a name is
+// a style file the server has (models/styles/NAME.psstyle, post-trained, or NAME.json, a priming
+// line), found here and given to the engine as its path; a path sent by a page would be opened
+// (any file the user can read, /dev/zero), and whether it exists would be told in the answer.
+// File paths stay a command-line feature (`penscript write --style FILE`).
+std::string api_style(const std::string& style, const std::string& engine) {
+  if (style.empty() || style == "none") return style;
+  if (engine == "font") {
+    // Font names, "writer=N", "random", "plain", separated by commas: no path is ever read.
+    for (unsigned char c : style) {
+      if (!std::isalnum(c) && c != ',' && c != '=' && c != ' ' && c != '-' && c != '_')
+        throw ApiError(400, "the font style '" + style.substr(0, 60) +
+                                "' may hold only font names, writer=N, random and plain");
+    }
+    return style;
+  }
+  try {
+    check_style_name(style);
+  } catch (const SampleError&) {
+    throw ApiError(400,
+                   "a style is given by its name over the API (letters, digits, '-' and '_'), "
+                   "not as a file; file paths are for the command line");
+  }
+  const fs::path dir = fs::path(machine::data_dir()) / "models" / "styles";
+  for (const char* ext : {".psstyle", ".json"}) {
+    const fs::path file = dir / (style + ext);
+    std::error_code ec;
+    if (fs::is_regular_file(file, ec)) return file.string();
+  }
+  throw ApiError(400, "unknown style '" + style +
+                          "': post-train it on the Styles page, or choose one of the menu");
 }
 
 }  // namespace
@@ -153,13 +188,18 @@ std::string Styles::sample_ink(int64_t id) {
 }
 
 json Styles::resolve_style(const json& request) {
-  if (!request.contains("style") || !request["style"].is_string()) return request;
+  if (!request.contains("style") || request["style"].is_null()) return request;
+  if (!request["style"].is_string()) throw ApiError(400, "'style' must be a string");
   const std::string style = request["style"];
   const std::string engine = request.contains("engine") && request["engine"].is_string()
                                  ? request["engine"].get<std::string>()
                                  : synth::default_engine_name();
   static const std::string prefix = "sample:";
-  if (style.rfind(prefix, 0) != 0) return request;
+  if (style.rfind(prefix, 0) != 0) {
+    json resolved = request;
+    resolved["style"] = api_style(style, engine);
+    return resolved;
+  }
   if (engine != "rnn")
     throw ApiError(
         400, "priming from a stored line needs the network engine (rnn), not '" + engine + "'");
@@ -205,14 +245,14 @@ void add_style_routes(httplib::Server& http, Styles& styles) {
     res.set_content(styles.export_style(style), "application/json");
     res.set_header("Content-Disposition", "attachment; filename=\"" + style + "-samples.json\"");
   });
-  http.Get(R"(/api/samples/(\d+)/ink)",
+  http.Get(R"(/api/samples/(\d{1,18})/ink)",
            [&styles](const httplib::Request& req, httplib::Response& res) {
              const int64_t id = std::stoll(req.matches[1].str());
              res.set_content(styles.sample_ink(id), "application/json");
              res.set_header("Content-Disposition",
                             "attachment; filename=\"sample-" + std::to_string(id) + ".json\"");
            });
-  http.Delete(R"(/api/samples/(\d+))",
+  http.Delete(R"(/api/samples/(\d{1,18}))",
               [&styles](const httplib::Request& req, httplib::Response& res) {
                 send_json(res, styles.remove(std::stoll(req.matches[1].str())));
               });
