@@ -159,6 +159,10 @@ class Reader {
 
   void element(const XmlElement& e, Affine ctm, const Style& parent, int use_depth) {
     line_ = e.line;
+    if (++visits_ > options_.max_visits) {
+      fail(e, "the drawing has more than " + std::to_string(options_.max_visits) +
+                  " elements to draw, counting those <use> repeats");
+    }
     if (kNotDrawn.count(e.name)) return;
     if (e.name == "text") {
       ++result_.text_skipped;
@@ -366,6 +370,7 @@ class Reader {
   ViewBox vb_;  // the root's, for percentages
   SvgReading result_;
   size_t unresolved_uses_ = 0;
+  size_t visits_ = 0;  // elements drawn, as max_visits counts them
   int line_ = 0;
 };
 

@@ -30,6 +30,9 @@ struct SvgReadOptions {
   size_t max_bytes = 32u << 20;
   size_t max_elements = 200'000;
   size_t max_points = 5'000'000;
+  // Elements drawn, counting each time a <use> draws one again: <use> nests at most 16 deep, but
+  // 15 levels of 10 references are 10^15 visits of a 3 kB file, which would never finish.
+  size_t max_visits = 200'000;
 };
 
 struct SvgReading {

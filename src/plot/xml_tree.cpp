@@ -1,5 +1,10 @@
 #include "xml_tree.h"
 
+// Debian's libexpat is built with XML_DTD (its expat_config.h), so it has the billion-laughs
+// settings; expat.h declares them only when XML_DTD is defined, which it leaves to the user.
+#ifndef XML_DTD
+#define XML_DTD 1
+#endif
 #include <expat.h>
 
 #include <string>
@@ -21,6 +26,7 @@ struct Builder {
   std::unique_ptr<XmlElement> root;
   std::vector<XmlElement*> open;
   size_t elements = 0;
+  size_t text_bytes = 0;
   std::string error;  // set by a handler that stopped the parser
 
   int line() const { return static_cast<int>(XML_GetCurrentLineNumber(parser)); }
@@ -69,7 +75,13 @@ void XMLCALL on_end(void* data, const XML_Char*) {
 
 void XMLCALL on_text(void* data, const XML_Char* s, int len) {
   auto& b = *static_cast<Builder*>(data);
-  if (!b.open.empty() && b.error.empty()) b.open.back()->text.append(s, static_cast<size_t>(len));
+  if (b.open.empty() || !b.error.empty()) return;
+  b.text_bytes += static_cast<size_t>(len);
+  if (b.text_bytes > b.limits->max_text_bytes) {
+    b.stop("more than " + std::to_string(b.limits->max_text_bytes) + " bytes of text");
+    return;
+  }
+  b.open.back()->text.append(s, static_cast<size_t>(len));
 }
 
 }  // namespace
@@ -85,7 +97,10 @@ std::unique_ptr<XmlElement> parse_xml(const std::string& text, const XmlLimits& 
   b.parser = XML_ParserCreate(nullptr);
   if (!b.parser) throw XmlError("out of memory creating the XML parser", 0);
   // Expat never loads external entities unless asked; entity expansion is bounded by its
-  // billion-laughs protection (on by default since 2.4).
+  // billion-laughs protection (since 2.4), tightened from its defaults (XmlLimits).
+  XML_SetBillionLaughsAttackProtectionMaximumAmplification(b.parser,
+                                                           limits.max_entity_amplification);
+  XML_SetBillionLaughsAttackProtectionActivationThreshold(b.parser, limits.entity_threshold_bytes);
   XML_SetUserData(b.parser, &b);
   XML_SetElementHandler(b.parser, on_start, on_end);
   XML_SetCharacterDataHandler(b.parser, on_text);

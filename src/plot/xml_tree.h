@@ -33,6 +33,14 @@ struct XmlLimits {
   size_t max_bytes = 32u << 20;
   size_t max_elements = 200'000;
   size_t max_depth = 200;
+  // Character data kept, all elements together (only <style> needs any): entities can make a
+  // small file's text large.
+  size_t max_text_bytes = 4u << 20;
+  // Expat's billion-laughs protection: past `entity_threshold_bytes` of output, entities may
+  // expand the input at most this many times (Expat's default is 100: a 4 MB file may become
+  // 400 MB of attributes). A real SVG with entities (Illustrator's) expands it by a few percent.
+  float max_entity_amplification = 4.0f;
+  unsigned long long entity_threshold_bytes = 1u << 20;
 };
 
 // The document's root element. Throws XmlError.

@@ -1,5 +1,6 @@
 #include "drawing_library.h"
 
+#include <chrono>
 #include <cmath>
 
 #include "api_error.h"
@@ -115,6 +116,31 @@ json listed(const DrawingRecord& r) {
 
 }  // namespace
 
+// One of the kMaxReaders places to read a file in; waits a few seconds for one, then refuses.
+class DrawingLibrary::ReadSlot {
+ public:
+  explicit ReadSlot(DrawingLibrary& library) : library_(library) {
+    std::unique_lock<std::mutex> lock(library_.readers_mu_);
+    if (!library_.readers_free_.wait_for(lock, std::chrono::seconds(5),
+                                         [&] { return library_.readers_ < kMaxReaders; })) {
+      throw ApiError(503, "other drawings are being read; try again in a moment");
+    }
+    ++library_.readers_;
+  }
+  ~ReadSlot() {
+    {
+      std::lock_guard<std::mutex> lock(library_.readers_mu_);
+      --library_.readers_;
+    }
+    library_.readers_free_.notify_one();
+  }
+  ReadSlot(const ReadSlot&) = delete;
+  ReadSlot& operator=(const ReadSlot&) = delete;
+
+ private:
+  DrawingLibrary& library_;
+};
+
 DrawingLibrary::DrawingLibrary(Store& store, DrawingLimits limits)
     : store_(store), limits_(limits) {}
 
@@ -148,7 +174,11 @@ json DrawingLibrary::upload(const json& request) {
     }
   }
   const json options = checked_options(request);
-  plot::Drawing drawing = read_or_refuse(name, content, kind, reading_options(options, limits_));
+  plot::Drawing drawing;
+  {
+    ReadSlot slot(*this);
+    drawing = read_or_refuse(name, content, kind, reading_options(options, limits_));
+  }
   if (drawing.ink.strokes.empty()) {
     std::string why;
     for (const std::string& n : drawing.notes) why += (why.empty() ? " (" : "; ") + n;

@@ -2,6 +2,7 @@
 // arrive, so a file that cannot be read is refused with its line and nothing is stored; kept in the
 // store (they survive a restart) and, once read, in memory for the previews that follow.
 #pragma once
+#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -47,12 +48,19 @@ class DrawingLibrary {
 
  private:
   static constexpr size_t kCached = 16;
+  // Files read at once: reading holds the whole file's tree and points in memory (up to some
+  // hundred MB for a hostile 4 MB SVG), so six uploads in parallel must not multiply that.
+  static constexpr size_t kMaxReaders = 2;
   void remember(std::shared_ptr<const StoredDrawing> drawing);
+  class ReadSlot;
 
   Store& store_;
   DrawingLimits limits_;
   std::mutex mu_;
   std::map<int64_t, std::shared_ptr<const StoredDrawing>> cache_;
+  std::mutex readers_mu_;
+  std::condition_variable readers_free_;
+  size_t readers_ = 0;
 };
 
 }  // namespace server

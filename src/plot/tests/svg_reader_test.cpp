@@ -241,6 +241,54 @@ TEST(SvgReader, UseAndSymbolsAndDefs) {
   EXPECT_THROW(read(R"(<g id="a" stroke="black"><line x2="1"/><use href="#a"/></g>)"), SvgError);
 }
 
+TEST(SvgReader, UseFanOutIsRefusedWithinItsBudget) {
+  // 15 levels of 10 <use> each: 10^15 elements to draw from a 3 kB file.
+  std::string defs = R"(<path id="l0" d="M0 0 L1 1" stroke="black"/>)";
+  for (int level = 1; level <= 15; ++level) {
+    defs += "<g id=\"l" + std::to_string(level) + "\">";
+    for (int i = 0; i < 10; ++i) defs += "<use href=\"#l" + std::to_string(level - 1) + "\"/>";
+    defs += "</g>";
+  }
+  plot::SvgReadOptions small;
+  small.max_visits = 5000;
+  const std::string svg = R"(<svg xmlns="http://www.w3.org/2000/svg"><defs>)" + defs +
+                          R"(</defs><use href="#l15"/></svg>)";
+  try {
+    plot::read_svg(svg, small);
+    FAIL() << "the fan-out was read";
+  } catch (const plot::SvgError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than 5000 elements to draw"), std::string::npos)
+        << e.what();
+  }
+  // Three levels (1000 lines) are within it.
+  const std::string three = R"(<svg xmlns="http://www.w3.org/2000/svg"><defs>)" + defs +
+                            R"(</defs><use href="#l3"/></svg>)";
+  EXPECT_EQ(plot::read_svg(three, small).ink.strokes.size(), 1000u);
+}
+
+TEST(SvgReader, EntityExpansionIsBoundedAtAFewTimesTheFile) {
+  // 300 kB of references to a 1 kB entity: 100 MB expanded, refused long before.
+  std::string refs;
+  for (int i = 0; i < 1000; ++i) refs += "&e;";
+  std::string paths;
+  for (int i = 0; i < 100; ++i) paths += "<path stroke=\"black\" d=\"" + refs + "\"/>";
+  std::string entity;
+  for (int i = 0; i < 100; ++i) entity += "M0 0 L1 1 ";
+  const std::string svg = "<?xml version=\"1.0\"?><!DOCTYPE svg [<!ENTITY e \"" + entity +
+                          "\">]><svg xmlns=\"http://www.w3.org/2000/svg\">" + paths + "</svg>";
+  try {
+    plot::read_svg(svg);
+    FAIL() << "the entities were expanded";
+  } catch (const plot::SvgError& e) {
+    EXPECT_NE(std::string(e.what()).find("amplification"), std::string::npos) << e.what();
+  }
+  // An entity used as Illustrator uses one, for a namespace, is fine.
+  const std::string named =
+      R"(<?xml version="1.0"?><!DOCTYPE svg [<!ENTITY ns "http://www.w3.org/2000/svg">]>)"
+      R"(<svg xmlns="&ns;"><line x2="5" stroke="black"/></svg>)";
+  EXPECT_EQ(plot::read_svg(named).ink.strokes.size(), 1u);
+}
+
 TEST(SvgReader, TextAndImagesAreNotedNotDrawn) {
   SvgReading r = read(
       R"(<text x="1" y="1" stroke="black">hi</text><image href="a.png" width="5" height="5"/>)");
@@ -260,7 +308,7 @@ TEST(SvgReader, NestedSvgIsAViewport) {
 int error_line(const std::string& svg, const plot::SvgReadOptions& options = {}) {
   try {
     read_svg(svg, options);
-  } catch (const SvgError& e) {
+  } catch (const plot::SvgError& e) {
     EXPECT_GT(std::string(e.what()).size(), 10u);
     return e.line;
   }
