@@ -32,15 +32,30 @@ CachingEngine::CachingEngine(std::unique_ptr<Engine> engine, size_t capacity)
 std::vector<ink::Ink> CachingEngine::write_lines(const std::vector<std::string>& lines,
                                                  const Options& options) {
   const std::string key = cache_key(lines, options, engine_->style_revision(options.style));
-  std::lock_guard<std::mutex> lock(mu_);
-  for (auto it = entries_.begin(); it != entries_.end(); ++it) {
-    if (it->first != key) continue;
-    entries_.splice(entries_.begin(), entries_, it);
-    ++hits_;
-    return entries_.front().second;
+  auto remembered = [&](std::vector<ink::Ink>& out) {  // mu_ held
+    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+      if (it->first != key) continue;
+      entries_.splice(entries_.begin(), entries_, it);
+      ++hits_;
+      out = entries_.front().second;
+      return true;
+    }
+    return false;
+  };
+  std::vector<ink::Ink> ink;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (remembered(ink)) return ink;
   }
-  ++misses_;
-  std::vector<ink::Ink> ink = engine_->write_lines(lines, options);  // may throw: nothing kept
+  std::lock_guard<std::mutex> writing(write_mu_);
+  {
+    // Written by the caller this one waited for?
+    std::lock_guard<std::mutex> lock(mu_);
+    if (remembered(ink)) return ink;
+    ++misses_;
+  }
+  ink = engine_->write_lines(lines, options);  // may throw: nothing kept
+  std::lock_guard<std::mutex> lock(mu_);
   entries_.emplace_front(key, ink);
   if (entries_.size() > capacity_) entries_.pop_back();
   return ink;

@@ -27,7 +27,8 @@ class CachingEngine : public Engine {
     return engine_->style_revision(style);
   }
   // One caller at a time writes (the network already uses the cores); a remembered answer is a
-  // copy of the first.
+  // copy of the first, and is answered at once even while another caller's text is being written
+  // (a drawing dragged while a long preview is sampled does not wait for it).
   std::vector<ink::Ink> write_lines(const std::vector<std::string>& lines,
                                     const Options& options) override;
 
@@ -37,7 +38,8 @@ class CachingEngine : public Engine {
  private:
   std::unique_ptr<Engine> engine_;
   size_t capacity_;
-  mutable std::mutex mu_;
+  std::mutex write_mu_;    // held while the engine writes: one text at a time
+  mutable std::mutex mu_;  // the entries and counts only, never held while the engine writes
   // Most recently used first: (key, ink).
   std::list<std::pair<std::string, std::vector<ink::Ink>>> entries_;
   size_t hits_ = 0, misses_ = 0;

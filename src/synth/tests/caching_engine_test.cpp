@@ -5,9 +5,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 namespace synth {
@@ -119,6 +123,51 @@ TEST(FileRevision, NamesAFileBySizeAndTimeAndIsEmptyForNoFile) {
   EXPECT_EQ(file_revision(""), "");
   EXPECT_EQ(file_revision("/nonexistent/penscript/style.json"), "");
   EXPECT_EQ(file_revision(std::filesystem::temp_directory_path().string()), "");
+}
+
+// Writes "slow" only when released, so a test can ask for something else meanwhile.
+class GatedEngine : public CountingEngine {
+ public:
+  explicit GatedEngine(int* calls) : CountingEngine(calls) {}
+  std::vector<ink::Ink> write_lines(const std::vector<std::string>& lines,
+                                    const Options& options) override {
+    if (!lines.empty() && lines[0] == "slow") {
+      std::unique_lock<std::mutex> lock(mu);
+      started = true;
+      changed.notify_all();
+      changed.wait(lock, [&] { return released; });
+    }
+    return CountingEngine::write_lines(lines, options);
+  }
+  std::mutex mu;
+  std::condition_variable changed;
+  bool started = false, released = false;
+};
+
+TEST(CachingEngine, ARememberedAnswerDoesNotWaitForAnotherTextBeingWritten) {
+  int calls = 0;
+  auto gated = std::make_unique<GatedEngine>(&calls);
+  GatedEngine& gate = *gated;
+  CachingEngine engine(std::move(gated));
+  engine.write_lines({"short"}, Options{});
+  auto slow =
+      std::async(std::launch::async, [&] { return engine.write_lines({"slow"}, Options{}); });
+  {
+    std::unique_lock<std::mutex> lock(gate.mu);
+    gate.changed.wait(lock, [&] { return gate.started; });
+  }
+  // The slow text is being written; the remembered one is answered meanwhile.
+  auto again =
+      std::async(std::launch::async, [&] { return engine.write_lines({"short"}, Options{}); });
+  EXPECT_EQ(again.wait_for(std::chrono::seconds(5)), std::future_status::ready);
+  {
+    std::lock_guard<std::mutex> lock(gate.mu);
+    gate.released = true;
+  }
+  gate.changed.notify_all();
+  EXPECT_EQ(slow.get()[0].text, "slow");
+  EXPECT_EQ(again.get()[0].text, "short");
+  EXPECT_EQ(engine.hits(), 1u);
 }
 
 }  // namespace
