@@ -69,3 +69,22 @@ if(TARGET penscript_rnn)
   penscript_browser_test(browser_adapt adapt.test.mjs 600)
 endif()
 
+# The security tests (issue 21, tests/security): attacks against a real `penscript serve`, on raw
+# sockets and from a Chromium page on another port. They fail, never skip, when node or Chromium
+# is missing.
+function(penscript_security_test name file timeout)
+  if(NOT (BUILD_TESTING AND TARGET penscript_server))
+    return()
+  endif()
+  if(PENSCRIPT_NODE)
+    add_test(NAME ${name} COMMAND ${PENSCRIPT_NODE} --test ${PROJECT_SOURCE_DIR}/tests/security/${file}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  else()
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E false)
+  endif()
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS security ENVIRONMENT
+                       "PENSCRIPT_BIN=${PROJECT_BINARY_DIR}/penscript")
+endfunction()
+penscript_security_test(security_requests requests.test.mjs 180)
+penscript_security_test(security_starvation starvation.test.mjs 180)
+penscript_security_test(security_cross_site cross_site.test.mjs 240)

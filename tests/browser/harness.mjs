@@ -17,9 +17,10 @@ export const canRun = () => Boolean(penscript) && existsSync(chromiumPath);
 // after `prefix`) and `env` added to the environment; resolves { child, url, startUrl, token,
 // port, dir }: `startUrl` is the address it printed, with the per-launch secret (?token=), which
 // a page must open first; `url` is the plain address it then shows.
-export function startServer({ prefix = 'penscript-ui-', dir, env } = {}) {
+// `args` go on the command line after the others; `out` collects what the server prints.
+export function startServer({ prefix = 'penscript-ui-', dir, env, args = [] } = {}) {
   const where = dir || mkdtempSync(path.join(tmpdir(), prefix));
-  const child = spawn(penscript, ['serve', '--http-port', '0', '--vm-speed', '400', '--db', path.join(where, 'ui.db')],
+  const child = spawn(penscript, ['serve', '--http-port', '0', '--vm-speed', '400', '--db', path.join(where, 'ui.db'), ...args],
                       { stdio: ['ignore', 'pipe', 'pipe'], env: env ? { ...process.env, ...env } : process.env });
   let stderr = '';
   child.stderr.on('data', (d) => { stderr += d; });
@@ -37,7 +38,7 @@ export function startServer({ prefix = 'penscript-ui-', dir, env } = {}) {
       if (m) {
         clearTimeout(timer);
         const url = `http://127.0.0.1:${m[1]}/`;
-        resolve({ child, url, startUrl: `${url}?token=${m[2]}`, token: m[2], port: Number(m[1]), dir: where });
+        resolve({ child, url, startUrl: `${url}?token=${m[2]}`, token: m[2], port: Number(m[1]), dir: where, out: () => out });
       }
     });
     child.on('exit', (code) => reject(new Error(`serve exited ${code}: ${stderr}`)));
