@@ -94,13 +94,15 @@ test('a page on another port of 127.0.0.1 cannot write, smuggle, read the secret
 
   await assertNoJob(server, 0, 'after the other page');
   await assertResponsive(server, 'after the other page');
-  // The UI in the same browser still reaches the server at once: its status and a preview.
-  const ms = await ui.evaluate(async () => {
+  // The UI in the same browser still reaches the server: its status at once, and a preview.
+  const ui_result = await ui.evaluate(async () => {
     const started = performance.now();
     await api('status');
-    await api('preview', { text: 'still here', engine: 'font' });
-    return performance.now() - started;
+    const ms = performance.now() - started;
+    const preview = await api('preview', { text: 'still here', engine: 'font' });
+    return { ms, pages: preview.pages.length };
   });
-  assert.ok(ms < 3000, `the UI's status and preview took ${ms.toFixed(0)} ms`);
+  assert.ok(ui_result.ms < 1000, `the UI's status took ${ui_result.ms.toFixed(0)} ms`);
+  assert.equal(ui_result.pages, 1, 'and its preview answers');
   await context.close();
 });

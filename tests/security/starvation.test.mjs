@@ -89,11 +89,14 @@ test('event streams and slow clients by the dozen leave Pause, Resume, Stop and 
 test('SIGTERM during a job ends the server, the job stopped with the pen lifted', async () => {
   const w = await api(server, 'write', { text: 'The quick brown fox jumps over the lazy dog. '.repeat(6), engine: 'font' });
   assert.equal(w.status, 200, w.text);
-  for (let i = 0; i < 100; ++i) {
+  // Past the homing (slow on a loaded machine), so the pen is on the paper.
+  let drawing = false;
+  for (let i = 0; i < 600 && !drawing; ++i) {
     const j = (await api(server, 'status')).json.job;
-    if (j && j.state === 'running' && j.moves_done > 0) break;
-    await sleep(50);
+    drawing = Boolean(j && j.state === 'running' && j.moves_done > 0);
+    if (!drawing) await sleep(50);
   }
+  assert.ok(drawing, 'the job is drawing');
   let out = '';
   server.child.stdout.on('data', (d) => { out += d; });
   const started = Date.now();
