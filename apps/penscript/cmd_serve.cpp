@@ -50,7 +50,7 @@ int run_serve(const server::ServerOptions& options) {
 
 app::CommandRegistration registration{
     {"serve",
-     "Run the web UI (http://127.0.0.1:8080/) with the virtual machine or a serial port attached",
+     "Run the web UI (open the address it prints) with the virtual machine or a serial port",
      [](CLI::App& sub) {
        auto options = std::make_shared<server::ServerOptions>();
        sub.add_option("--host", options->bind_host,
