@@ -79,7 +79,9 @@ void Server::Impl::serve_static(const httplib::Request& req, httplib::Response& 
     res.set_header("Set-Cookie", token_cookie_name(policy.guard.port) + "=" + policy.token +
                                      "; Path=/; HttpOnly; SameSite=Strict");
     res.set_header("Cache-Control", "no-store");
-    res.set_redirect(req.path, 303);
+    // Back to the same page of ours, never to "//elsewhere".
+    const std::string page = safe_static_path(req.path);
+    res.set_redirect(page.empty() || page == "index.html" ? "/" : "/" + page, 303);
     return;
   }
   const std::string rel = safe_static_path(req.path);

@@ -203,6 +203,8 @@ test('the secret: required for the API, taken from the start-up address into a s
   res = await fetch(server.startUrl, { redirect: 'manual' });
   assert.equal(res.status, 303, 'the start-up address sets the cookie and cleans the address');
   assert.equal(res.headers.get('location'), '/');
+  const elsewhere = await raw(server.port, `GET //evil.example/?token=${server.token} HTTP/1.1\r\nHost: 127.0.0.1:${server.port}\r\n\r\n`);
+  assert.match(elsewhere.text, /\r\nLocation: \/\r\n/, `back to our own page only: ${elsewhere.text.slice(0, 300)}`);
   const cookie = res.headers.get('set-cookie');
   assert.match(cookie, new RegExp(`^penscript_token_${server.port}=${server.token};`));
   assert.match(cookie, /HttpOnly/);
