@@ -14,10 +14,13 @@ export const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
 export const canRun = () => Boolean(penscript) && existsSync(chromiumPath);
 
 // Starts `penscript serve` with its database in `dir` (default: a new temporary folder named
-// after `prefix`) and `env` added to the environment; resolves { child, url, dir }.
-export function startServer({ prefix = 'penscript-ui-', dir, env } = {}) {
+// after `prefix`) and `env` added to the environment; resolves { child, url, startUrl, token,
+// port, dir }: `startUrl` is the address it printed, with the per-launch secret (?token=), which
+// a page must open first; `url` is the plain address it then shows.
+// `args` go on the command line after the others; `out` collects what the server prints.
+export function startServer({ prefix = 'penscript-ui-', dir, env, args = [] } = {}) {
   const where = dir || mkdtempSync(path.join(tmpdir(), prefix));
-  const child = spawn(penscript, ['serve', '--http-port', '0', '--vm-speed', '400', '--db', path.join(where, 'ui.db')],
+  const child = spawn(penscript, ['serve', '--http-port', '0', '--vm-speed', '400', '--db', path.join(where, 'ui.db'), ...args],
                       { stdio: ['ignore', 'pipe', 'pipe'], env: env ? { ...process.env, ...env } : process.env });
   let stderr = '';
   child.stderr.on('data', (d) => { stderr += d; });
@@ -31,8 +34,12 @@ export function startServer({ prefix = 'penscript-ui-', dir, env } = {}) {
     }, 150000);
     child.stdout.on('data', (d) => {
       out += d;
-      const m = out.match(/http:\/\/[^\s]+:(\d+)\//);
-      if (m) { clearTimeout(timer); resolve({ child, url: `http://127.0.0.1:${m[1]}/`, dir: where }); }
+      const m = out.match(/http:\/\/[^\s]+:(\d+)\/\?token=([0-9a-f]+)/);
+      if (m) {
+        clearTimeout(timer);
+        const url = `http://127.0.0.1:${m[1]}/`;
+        resolve({ child, url, startUrl: `${url}?token=${m[2]}`, token: m[2], port: Number(m[1]), dir: where, out: () => out });
+      }
     });
     child.on('exit', (code) => reject(new Error(`serve exited ${code}: ${stderr}`)));
   });
