@@ -19,7 +19,7 @@ if(BUILD_TESTING)
   penscript_test(firmware_core_tests
     SOURCES tests/fake_hal.cpp tests/parser_test.cpp tests/commands_test.cpp tests/homing_test.cpp
             tests/motion_test.cpp tests/junction_test.cpp tests/safety_test.cpp
-            tests/integrity_test.cpp tests/protocol_cases_test.cpp
+            tests/integrity_test.cpp tests/protocol_cases_test.cpp tests/config_test.cpp
     LIBS penscript_firmware_core penscript_protocol_cases)
   target_compile_definitions(firmware_core_tests PRIVATE
     PENSCRIPT_PROTOCOL_CASES="${PROJECT_SOURCE_DIR}/tests/protocol/cases.json")

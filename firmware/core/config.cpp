@@ -14,7 +14,7 @@ AxisConfig shipped_axis(float travel_mm) {
   a.accel = 3400;
   a.home_rate = 600;
   a.home_backoff = 200;
-  a.backlash = 0;  // the host turns compensation on from the profile's backlash_mm
+  a.backlash = 0;  // off; a host turns it on with CONFIG (firmware.compensate_backlash)
   a.jerk = 300;    // half the 28BYJ-48's pull-in rate
   return a;
 }

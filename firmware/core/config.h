@@ -1,5 +1,6 @@
-// The machine's limits as the firmware sees them, all in (half-)steps. The host derives them from
-// the machine profile (src/machine); the RP2040 build compiles in the default profile's values.
+// The machine's limits as the firmware sees them, all in (half-)steps. The firmware starts with
+// built-in values (the RP2040 build: the default profile's); the host derives the machine's own
+// from its profile (src/machine) and sets them with CONFIG (settings.h) at every connect.
 #pragma once
 #include <stdint.h>
 

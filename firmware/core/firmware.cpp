@@ -28,7 +28,9 @@ Firmware::Firmware(Hal& hal, const Config& config)
     : hal_(hal),
       config_(config),
       stepper_(hal, config_, queue_, events_, shared_),
-      planner_(config_, queue_) {}
+      planner_(config_, queue_) {
+  shared_.coil_idle_off_ms.store(config_.coil_idle_off_ms, std::memory_order_relaxed);
+}
 
 void Firmware::begin() {
   stepper_.begin();
@@ -50,7 +52,7 @@ State Firmware::state() const {
 
 bool Firmware::quiet() const {
   return shared_.busy.load(std::memory_order_acquire) == 0 && queue_.used() == 0 &&
-         events_.peek() == nullptr && out_head_ == out_tail_ && !stop_pending_;
+         events_.peek() == nullptr && out_head_ == out_tail_ && !stop_pending_ && !listing_;
 }
 
 int32_t Firmware::position(int axis) const {
@@ -71,13 +73,16 @@ void Firmware::reset_planner() {
 void Firmware::poll() {
   flush_output();
   drain_events();
-  for (int n = 0; n < kMaxBytesPerPoll && !stop_pending_ && output_free() >= kReserve; ++n) {
+  continue_listing();
+  for (int n = 0; n < kMaxBytesPerPoll && !stop_pending_ && !listing_ && output_free() >= kReserve;
+       ++n) {
     const int byte = hal_.serial_read();
     if (byte < 0) break;
     const LineReader::Status status = reader_.feed(static_cast<uint8_t>(byte));
     if (status == LineReader::Status::kPending) continue;
     handle_line(status);
     drain_events();  // before anything else is queued, so the event ring can never fill
+    continue_listing();
   }
   flush_output();
 }
@@ -125,6 +130,7 @@ void Firmware::drain_events() {
         last_line_ = stop_number_;
         expected_line_ = stop_number_ + 1;
         last_reply_ = line;
+        last_was_listing_ = false;
       }
     }
   }
@@ -161,6 +167,7 @@ void Firmware::reply(const LineText& text, bool numbered, uint32_t number) {
     last_line_ = number;
     expected_line_ = number + 1;
     last_reply_ = text;
+    last_was_listing_ = false;
   }
 }
 
@@ -190,7 +197,9 @@ void Firmware::handle_line(LineReader::Status status) {
   const bool numbered = env.outcome == Envelope::Outcome::kNumbered;
   if (numbered) {
     if (last_line_ != 0 && env.number == last_line_) {
-      emit(last_reply_);  // a resend of a line already done: answer again, do not run it twice
+      // A resend of a line already done: answer again, do not run it twice.
+      if (last_was_listing_) return start_listing(false, 0);
+      emit(last_reply_);
       return;
     }
     if (env.number != expected_line_) return reply_error(ErrorCode::kBadLineNumber, true);
@@ -202,7 +211,75 @@ void Firmware::handle_line(LineReader::Status status) {
     return;
   }
   if (parsed.outcome == ParseResult::Outcome::kError) return reply_error(parsed.error, false);
+  if (parsed.command.kind == CommandKind::kConfig) {
+    return configure(parsed.command, env.body, env.body_len, numbered, env.number);
+  }
   execute(parsed.command, numbered, env.number);
+}
+
+void Firmware::configure(const Command& cmd, const char* body, size_t body_len, bool numbered,
+                         uint32_t number) {
+  if (cmd.args_pos >= body_len) return start_listing(numbered, number);
+  // Only at rest with nothing queued: the step generator reads the settings while it executes a
+  // block, and the blocks already planned were planned with the old ones.
+  if (shared_.busy.load(std::memory_order_acquire) != 0 || queue_.used() != 0) {
+    return reply_error(ErrorCode::kNotAtRest, false);
+  }
+  const SettingsOutcome r = apply_settings(body, body_len, cmd.args_pos, config_);
+  switch (r.kind) {
+    case SettingsOutcome::Kind::kApplied:
+      break;
+    case SettingsOutcome::Kind::kMalformed:
+      return reply_error(ErrorCode::kUnexpectedArgument, false);
+    case SettingsOutcome::Kind::kUnknown:
+      return reply_setting_error(ErrorCode::kUnknownSetting, r);
+    case SettingsOutcome::Kind::kBadValue:
+      return reply_setting_error(ErrorCode::kBadValue, r);
+    case SettingsOutcome::Kind::kRepeated:
+      return reply_setting_error(ErrorCode::kRepeatedSetting, r);
+  }
+  shared_.coil_idle_off_ms.store(config_.coil_idle_off_ms, std::memory_order_relaxed);
+  reset_planner();  // plan on from rest, with the new limits
+  LineText text;
+  text.add("OK").ufield("FREE", queue_.free_slots());
+  reply(text, numbered, number);
+}
+
+void Firmware::reply_setting_error(ErrorCode code, const SettingsOutcome& outcome) {
+  LineText line;
+  line.add("ERR ").add_uint(static_cast<uint8_t>(code)).add(' ').add(error_text(code)).add(' ');
+  for (size_t i = 0; i < outcome.name_len; ++i) {
+    const char c = outcome.name[i];
+    line.add((c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c);
+  }
+  if (code == ErrorCode::kBadValue) format_range(outcome.index, line.add(' '));
+  emit(line);
+}
+
+void Firmware::start_listing(bool numbered, uint32_t number) {
+  listing_ = true;
+  listing_next_ = 0;
+  if (numbered) {
+    last_line_ = number;
+    expected_line_ = number + 1;
+    last_was_listing_ = true;
+  }
+  continue_listing();
+}
+
+void Firmware::continue_listing() {
+  while (listing_) {
+    LineText line;
+    if (listing_next_ < setting_count()) {
+      format_setting(config_, listing_next_, line);
+    } else {
+      line.add("OK").ufield("FREE", queue_.free_slots());
+    }
+    if (output_free() < line.size() + 1) flush_output();
+    if (output_free() < line.size() + 1) return;  // the rest at a later poll
+    emit(line);
+    if (++listing_next_ > setting_count()) listing_ = false;
+  }
 }
 
 void Firmware::execute(const Command& cmd, bool numbered, uint32_t number) {
@@ -267,6 +344,8 @@ void Firmware::execute(const Command& cmd, bool numbered, uint32_t number) {
       shared_.hold.store(cmd.kind == CommandKind::kPause, std::memory_order_release);
       text.add("OK").ufield("FREE", queue_.free_slots());
       return reply(text, numbered, number);
+    case CommandKind::kConfig:
+      return configure(cmd, "", 0, numbered, number);  // not reached: handle_line calls it
     case CommandKind::kStop:
       // The OK comes once the machine is at rest and the queue is empty (drain_events).
       stop_pending_ = true;

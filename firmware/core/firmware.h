@@ -21,6 +21,7 @@
 #include "hal.h"
 #include "planner.h"
 #include "protocol.h"
+#include "settings.h"
 #include "shared_state.h"
 #include "stepper.h"
 #include "text.h"
@@ -65,6 +66,14 @@ class Firmware {
   void emit(const LineText& line);  // one line plus LF; the caller checked output_free()
   void handle_line(LineReader::Status status);
   void execute(const Command& cmd, bool numbered, uint32_t number);
+  // CONFIG: lists the settings (no arguments) or sets them; `body` is the command's text.
+  void configure(const Command& cmd, const char* body, size_t body_len, bool numbered,
+                 uint32_t number);
+  void reply_setting_error(ErrorCode code, const SettingsOutcome& outcome);
+  // The listing of CONFIG is longer than the output buffer: it goes out a line at a time as the
+  // port takes them, and no input is read until its OK is out (as for STOP).
+  void start_listing(bool numbered, uint32_t number);
+  void continue_listing();
   void reply_error(ErrorCode code, bool resend);
   void reply(const LineText& text, bool numbered, uint32_t number);
   bool queue_full() const { return queue_.free_slots() == 0; }
@@ -88,11 +97,14 @@ class Firmware {
   bool stop_pending_ = false;   // STOP sent to the step generator; its OK waits for kStopped
   bool stop_numbered_ = false;
   uint32_t stop_number_ = 0;
+  bool listing_ = false;     // a CONFIG listing is going out
+  size_t listing_next_ = 0;  // its next line: a setting's index, setting_count() for the OK
 
   // The integrity layer.
-  uint32_t expected_line_ = 1;  // the next line number accepted
-  uint32_t last_line_ = 0;      // the last numbered line answered OK (0 = none yet)
-  LineText last_reply_;         // its reply, sent again for a duplicate
+  uint32_t expected_line_ = 1;     // the next line number accepted
+  uint32_t last_line_ = 0;         // the last numbered line answered OK (0 = none yet)
+  LineText last_reply_;            // its reply, sent again for a duplicate
+  bool last_was_listing_ = false;  // ... unless it was a CONFIG listing: that is listed again
 };
 
 // The paper's machine with the shipped profile (profiles/default.json), see config.h.

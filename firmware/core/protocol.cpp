@@ -36,6 +36,14 @@ const char* error_text(ErrorCode code) {
       return "bad line number";
     case ErrorCode::kBadSpeed:
       return "bad speed";
+    case ErrorCode::kUnknownSetting:
+      return "unknown setting";
+    case ErrorCode::kBadValue:
+      return "bad value";
+    case ErrorCode::kNotAtRest:
+      return "not at rest";
+    case ErrorCode::kRepeatedSetting:
+      return "repeated setting";
   }
   return "error";
 }
@@ -196,6 +204,14 @@ ParseResult parse_command(const char* text, size_t len) {
   Word w;
   if (!next_word(text, len, pos, w)) return ParseResult{};  // empty: no reply at all
   if (word_is(w, "MOVE")) return parse_move(text, len, pos);
+  if (word_is(w, "CONFIG")) {
+    ParseResult c;
+    c.outcome = ParseResult::Outcome::kCommand;
+    c.command.kind = CommandKind::kConfig;
+    while (pos < len && is_space(text[pos])) ++pos;
+    c.command.args_pos = pos;
+    return c;
+  }
 
   ParseResult r;
   r.outcome = ParseResult::Outcome::kCommand;

@@ -26,6 +26,11 @@ enum class ErrorCode : uint8_t {
   kBadChecksum = 13,
   kBadLineNumber = 14,
   kBadSpeed = 15,
+  // CONFIG (settings.h); each reply names the setting after the text.
+  kUnknownSetting = 16,
+  kBadValue = 17,
+  kNotAtRest = 18,
+  kRepeatedSetting = 19,
 };
 const char* error_text(ErrorCode code);
 
@@ -68,6 +73,7 @@ enum class CommandKind : uint8_t {
   kResume,
   kStop,
   kMotorsOff,
+  kConfig,  // no arguments: list the settings; else `name=value` words to set (settings.h)
 };
 
 struct Command {
@@ -76,6 +82,9 @@ struct Command {
   int32_t target[kAxisCount] = {0, 0, 0};
   bool has_feed = false;
   int32_t feed = 0;  // steps/s of the longest axis
+  // CONFIG: where its arguments start in the parsed text (== the text's length when none). They
+  // are checked when the command runs, against the settings table (settings.h).
+  size_t args_pos = 0;
 };
 
 struct ParseResult {

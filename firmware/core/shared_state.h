@@ -13,6 +13,9 @@ struct SharedState {
   // Written by the main loop.
   std::atomic<bool> hold{false};      // PAUSE: decelerate to rest and stay there
   std::atomic<uint32_t> stop_seq{0};  // bumped by STOP; the step generator answers with kStopped
+  // Config::coil_idle_off_ms, which the step generator reads at rest, when CONFIG may change it
+  // (every other setting it reads only while it executes a block, and CONFIG waits for rest).
+  std::atomic<uint32_t> coil_idle_off_ms{0};
 
   // Written by the step generator.
   std::atomic<int32_t> position[kAxisCount] = {{0}, {0}, {0}};  // steps, as the coils were driven

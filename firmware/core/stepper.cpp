@@ -62,8 +62,8 @@ uint32_t Stepper::service() {
   }
 
   const bool at_rest = block_ == nullptr || held_;
-  if (at_rest && energized_ && config_.coil_idle_off_ms > 0 &&
-      (now_ - last_step_us_) / 1000u >= config_.coil_idle_off_ms) {
+  const uint32_t idle_off_ms = shared_.coil_idle_off_ms.load(std::memory_order_relaxed);
+  if (at_rest && energized_ && idle_off_ms > 0 && (now_ - last_step_us_) / 1000u >= idle_off_ms) {
     // The phase index stays in phase_, so the same pattern is re-energised before moving again.
     for (int a = 0; a < kAxisCount; ++a) hal_.set_coils(a, 0);
     energized_ = false;
