@@ -65,6 +65,8 @@ TEST(ProtocolCases, TheConfigInTheFileIsTheCoresTestConfig) {
   EXPECT_EQ(cfg.at("coil_idle_off_ms").get<uint32_t>(), c.coil_idle_off_ms);
   EXPECT_FLOAT_EQ(cfg.at("junction_deviation").get<float>(), c.junction_deviation);
   EXPECT_EQ(cfg.at("planner").get<std::string>(), "lookahead");
+  EXPECT_EQ(cfg.at("junction").get<std::string>(), "deviation");
+  EXPECT_EQ(c.junction, fw::JunctionRule::kDeviation);
 }
 
 TEST(ProtocolCases, AllPassAgainstTheCore) {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "firmware/core/firmware.h"
+#include "firmware/core/settings.h"
 #include "tests/protocol/case_runner.h"
 #include "vm/virtual_machine.h"
 #include "vm_driver.h"
@@ -44,6 +45,8 @@ machine::Profile cases_profile(const json& config) {
   p.pen = {1.0, 1.2, 0.5};
   p.z_compensation = {};
   p.firmware.planner = fw::PlannerMode::kLookAhead;
+  p.firmware.junction =
+      config.at("junction") == "deviation" ? fw::JunctionRule::kDeviation : fw::JunctionRule::kJerk;
   p.firmware.junction_deviation_mm = config.at("junction_deviation").get<double>() / kStepsPerMm;
   p.firmware.coil_idle_off_ms = config.at("coil_idle_off_ms").get<int>();
   return p;
@@ -120,6 +123,13 @@ TEST(VmProtocolCases, TheProfileGivesTheCoresTestConfig) {
   EXPECT_FLOAT_EQ(got.junction_deviation, want.junction_deviation);
   EXPECT_EQ(got.coil_idle_off_ms, want.coil_idle_off_ms);
   EXPECT_EQ(got.planner, want.planner);
+  // Every setting, as CONFIG lists them (the cases list them too), so none can differ unseen.
+  for (size_t i = 0; i < fw::setting_count(); ++i) {
+    fw::LineText w, g;
+    fw::format_setting(want, i, w);
+    fw::format_setting(got, i, g);
+    EXPECT_STREQ(g.data(), w.data());
+  }
 }
 
 TEST(VmProtocolCases, AllPassAgainstTheVirtualMachine) {
