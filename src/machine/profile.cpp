@@ -28,7 +28,8 @@ fw::Config Profile::firmware_config() const {
     c.axis[a].accel = static_cast<uint32_t>(std::lround(p.accel));
     c.axis[a].home_rate = static_cast<uint32_t>(std::lround(p.home_rate));
     c.axis[a].home_backoff = p.home_backoff_steps;
-    c.axis[a].backlash = 0;
+    c.axis[a].backlash =
+        firmware.compensate_backlash ? static_cast<int32_t>(std::lround(p.backlash_steps())) : 0;
     c.axis[a].jerk = static_cast<uint32_t>(std::lround(p.jerk));
   }
   c.planner = firmware.planner;
@@ -167,6 +168,12 @@ Profile parse_profile(const std::string& json_text) {
     }
     p.firmware.rest_at_paper = fwj["rest_at_paper"].get<bool>();
   }
+  if (fwj.contains("compensate_backlash")) {
+    if (!fwj["compensate_backlash"].is_boolean()) {
+      throw ProfileError("profile.firmware.compensate_backlash must be true or false");
+    }
+    p.firmware.compensate_backlash = fwj["compensate_backlash"].get<bool>();
+  }
   p.firmware.coil_idle_off_ms = static_cast<int>(
       number(fwj, "coil_idle_off_ms", p.firmware.coil_idle_off_ms, 0, 3600000, "profile.firmware"));
   return p;
@@ -223,6 +230,7 @@ std::string profile_to_json(const Profile& p) {
                 {"junction", junction_rule_name(p.firmware.junction)},
                 {"junction_deviation_mm", p.firmware.junction_deviation_mm},
                 {"rest_at_paper", p.firmware.rest_at_paper},
+                {"compensate_backlash", p.firmware.compensate_backlash},
                 {"coil_idle_off_ms", p.firmware.coil_idle_off_ms}}}};
   return doc.dump(2);
 }

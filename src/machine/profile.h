@@ -27,6 +27,7 @@ struct AxisProfile {
   double jerk = 300;
 
   double steps_per_mm() const { return steps_per_rev / lead_mm; }
+  double backlash_steps() const { return backlash_mm * steps_per_mm(); }
   int32_t max_steps() const;  // travel in whole steps
 };
 
@@ -54,6 +55,8 @@ struct FirmwareProfile {
   fw::JunctionRule junction = fw::JunctionRule::kJerk;
   double junction_deviation_mm = 0.01;
   bool rest_at_paper = false;  // fw::Config::rest_at_paper
+  // The firmware takes up each axis's backlash_mm on reversals (fw::AxisConfig::backlash).
+  bool compensate_backlash = false;
   int coil_idle_off_ms = 2000;
 };
 
@@ -66,7 +69,8 @@ struct Profile {
   double page_offset_x_mm = 0, page_offset_y_mm = 0;
   FirmwareProfile firmware;
 
-  // The firmware's limits in steps. Backlash compensation is left at 0 here; the caller decides.
+  // The firmware's settings in steps, as the host sets them at every connect
+  // (link/machine_settings.h). Backlash compensation only with firmware.compensate_backlash.
   fw::Config firmware_config() const;
 };
 

@@ -66,6 +66,19 @@ TEST(Profile, FirmwareConfigInSteps) {
   EXPECT_EQ(c.axis[2].max_rate, 1150u);
 }
 
+TEST(Profile, BacklashCompensationOnlyWhenAsked) {
+  machine::Profile p = machine::default_profile();
+  EXPECT_FALSE(p.firmware.compensate_backlash);
+  for (const fw::AxisConfig& a : p.firmware_config().axis) EXPECT_EQ(a.backlash, 0);
+  p = machine::parse_profile(R"({"axes":{"y":{"backlash_mm":0.1}},
+                                 "firmware":{"compensate_backlash":true}})");
+  EXPECT_EQ(p.firmware_config().axis[1].backlash, 34);  // 0.1 mm at 339.65 steps/mm
+  EXPECT_EQ(p.firmware_config().axis[0].backlash, 0);   // no backlash_mm given
+  EXPECT_TRUE(machine::parse_profile(machine::profile_to_json(p)).firmware.compensate_backlash);
+  EXPECT_THROW(machine::parse_profile(R"({"firmware":{"compensate_backlash":1}})"),
+               machine::ProfileError);
+}
+
 TEST(Profile, RejectsBadValuesNamingTheKey) {
   try {
     machine::parse_profile(R"({"axes":{"y":{"lead_mm":-3}}})");
