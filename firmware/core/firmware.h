@@ -54,6 +54,7 @@ class Firmware {
   bool homed() const { return shared_.homed.load(std::memory_order_acquire); }
   uint8_t queue_free() const { return static_cast<uint8_t>(queue_.free_slots()); }
   const Stepper& stepper() const { return stepper_; }  // for instruments (see Stepper::block)
+  const Config& config() const { return config_; }     // the settings now (CONFIG changes them)
   // Nothing to do until a byte arrives: at rest, nothing queued, no event waiting to be reported
   // and no reply waiting for the port. Time passing changes nothing then, so the virtual machine
   // skips it (vm/virtual_machine.h: skip_quiet_until) where a Pico would just spin.

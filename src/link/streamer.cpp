@@ -105,6 +105,11 @@ MachineInfo Streamer::connect() {
     }
     pending_.clear();
   }
+  read_limits();
+  return info_;
+}
+
+void Streamer::read_limits() {
   // Replies carry no checksum, and a LIMITS line that lost a digit on the way still reads as one
   // (and would refuse a job that fits): it counts only when two answers in a row agree.
   std::string previous;
@@ -120,14 +125,13 @@ MachineInfo Streamer::connect() {
         info_.max_y = m.y;
         info_.max_z = m.z;
         if (m.capacity > 0) info_.capacity = m.capacity;
-        return info_;
+        return;
       }
     } catch (const LinkError&) {
       // A firmware without LIMITS still streams; only the early limit check is lost.
       break;
     }
   }
-  return info_;
 }
 
 void Streamer::check_limits(const machine::Job& job) const {

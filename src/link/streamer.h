@@ -101,6 +101,8 @@ class Streamer {
 
   // Waits for the READY banner (sending STATUS if none comes), then asks LIMITS. Throws LinkError.
   MachineInfo connect();
+  // Asks LIMITS again (after CONFIG changed the travel: link/machine_settings.h) into info().
+  void read_limits();
   // Streams the whole job. Checks it against the firmware's LIMITS before sending a byte (throws
   // LinkError naming the move). On an ERR or ALARM, or when `cancel` becomes true: stops, lifts the
   // pen (not after an ALARM: the machine then takes only HOME) and says how far it got.

@@ -21,7 +21,7 @@ if(BUILD_TESTING)
   if(TARGET penscript_vm)
     penscript_test(vm_tests
       SOURCES tests/virtual_machine_test.cpp tests/in_process_transport_test.cpp
-              tests/pty_server_test.cpp
+              tests/pty_server_test.cpp tests/machine_settings_test.cpp
       LIBS penscript_vm penscript_link nlohmann_json::nlohmann_json)
     # The shared protocol cases (tests/protocol/cases.json) against the virtual machine.
     penscript_test(vm_protocol_cases_tests SOURCES tests/protocol_cases_test.cpp

@@ -1,0 +1,28 @@
+// The profile's firmware settings, given to the machine at every connect (as Klipper configures
+// its MCU at start): CONFIG sets them, a CONFIG listing reads them back, and anything but an exact
+// match stops before a byte of the job is sent (docs/protocol.md, docs/machine-profile.md).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "link/streamer.h"
+#include "machine/profile.h"
+
+namespace penscript::link {
+
+// The profile's settings as the firmware lists them, "X.MAX_RATE=1150", in the firmware's order
+// (firmware/core/settings.h formats both sides, so they compare as text).
+std::vector<std::string> firmware_settings(const machine::Profile& profile);
+
+// Where the profile sets a firmware setting: "axes.x.max_rate" for "X.MAX_RATE".
+std::string profile_key_of(const std::string& setting);
+
+// Sets every firmware setting of the profile on a connected machine, reads them back, and reads
+// LIMITS again (the travel may have changed). Replies carry no checksum and plain lines none
+// either, so a setting counts only once a listing after the last push shows exactly its value;
+// damaged lines are pushed again. Throws LinkError saying which setting and what to do when the
+// firmware refuses one, lacks one (an older firmware) or keeps another value. Call it after
+// Streamer::connect() and before the first job.
+void configure_machine(Streamer& streamer, const machine::Profile& profile);
+
+}  // namespace penscript::link
