@@ -16,6 +16,7 @@
 #include "ink/deviation.h"
 #include "ink/ink_json.h"
 #include "ink/ink_svg.h"
+#include "link/machine_settings.h"
 #include "link/serial_port.h"
 #include "link/streamer.h"
 #include "machine/gcode_export.h"
@@ -168,8 +169,10 @@ int stream(const PlotArgs& a, const machine::Profile& profile, const machine::Jo
   so.pen_up_z = machine::Transform(profile).z_steps(profile.pen.up_z_mm);
   so.move_time_s = machine::move_times_s(job, profile);
   link::Streamer streamer(*transport, so);
-  const link::MachineInfo info = streamer.connect();
-  std::fprintf(stderr, "connected: penscript %s, queue %ld\n",
+  streamer.connect();
+  link::configure_machine(streamer, profile);  // before anything moves, on every connect
+  const link::MachineInfo& info = streamer.info();
+  std::fprintf(stderr, "connected: penscript %s, queue %ld, the profile's settings set\n",
                info.version.empty() ? "(running, no banner)" : info.version.c_str(), info.capacity);
   g_cancel = false;
   std::signal(SIGINT, on_plot_interrupt);

@@ -17,6 +17,7 @@
 #include "journal/journal.h"
 #include "journal/progress_writer.h"
 #include "journal/resume_check.h"
+#include "link/machine_settings.h"
 #include "link/posix_io.h"
 #include "link/serial_port.h"
 #include "link/streamer.h"
@@ -219,9 +220,11 @@ int stream_pages(const WriteArgs& a, const machine::Profile& profile, std::vecto
   link::StreamOptions so;
   so.pen_up_z = machine::Transform(profile).z_steps(profile.pen.up_z_mm);
   link::Streamer streamer(*port, so);
-  const link::MachineInfo info = streamer.connect();
+  streamer.connect();
+  link::configure_machine(streamer, profile);  // before anything moves, on every connect
+  const link::MachineInfo& info = streamer.info();
   std::fprintf(
-      stderr, "connected: penscript %s, queue %ld%s\n",
+      stderr, "connected: penscript %s, queue %ld, the profile's settings set%s\n",
       info.version.empty() ? "(running, no banner)" : info.version.c_str(), info.capacity,
       info.max_x >= 0 ? "" : " (no LIMITS: the travel was checked against the profile only)");
 

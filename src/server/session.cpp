@@ -16,6 +16,7 @@
 #include "journal/journal.h"
 #include "journal/progress_writer.h"
 #include "journal/resume_check.h"
+#include "link/machine_settings.h"
 #include "link/serial_port.h"
 #include "link/streamer.h"
 #include "machine/job_time.h"
@@ -216,6 +217,7 @@ struct Session::Impl {
       so.pen_up_z = machine::Transform(profile).z_steps(profile.pen.up_z_mm);
       streamer = std::make_unique<link::Streamer>(*port, so);
       const link::MachineInfo info = streamer->connect();
+      link::configure_machine(*streamer, profile);  // the profile's settings, before any job
       banner = info.version.empty() ? "(running, no banner)" : info.version;
       poll_status();
     } catch (const std::exception& e) {
