@@ -1,0 +1,172 @@
+// End to end: `penscript write --port` gives a machine its profile's firmware settings. A
+// `penscript vm` started with the default profile is written to with a calibrated profile, and
+// its CONFIG listing then shows the profile's values; a profile the firmware refuses stops the
+// job before anything moves, naming the setting and the key.
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "link/posix_io.h"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// `penscript vm` as a child process, killed and reaped whatever happens in the test.
+struct VmProcess {
+  pid_t pid = -1;
+  int out = -1;
+  ~VmProcess() {
+    if (pid > 0) {
+      kill(pid, SIGKILL);
+      waitpid(pid, nullptr, 0);
+    }
+    if (out >= 0) close(out);
+  }
+};
+
+// Reads fd up to a line end within timeout_s; the line without it, or "".
+std::string read_line(int fd, double timeout_s, std::string& buf) {
+  const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
+  while (Clock::now() < end) {
+    const size_t nl = buf.find('\n');
+    if (nl != std::string::npos) {
+      std::string line = buf.substr(0, nl);
+      buf.erase(0, nl + 1);
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      return line;
+    }
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, 20) > 0 && (p.revents & POLLIN)) {
+      char chunk[512];
+      const ssize_t n = ::read(fd, chunk, sizeof chunk);
+      if (n > 0) buf.append(chunk, static_cast<size_t>(n));
+    }
+  }
+  return "";
+}
+
+// The machine's settings as CONFIG lists them, asked over the pseudo-terminal as a person would.
+std::vector<std::string> listing(const std::string& pty) {
+  const int fd = posix_io::open_serial(pty, 115200).fd;
+  if (fd < 0) return {"cannot open " + pty};
+  const std::string ask = "CONFIG\n";
+  std::vector<std::string> lines;
+  if (::write(fd, ask.data(), ask.size()) == static_cast<ssize_t>(ask.size())) {
+    std::string buf;
+    for (std::string l = read_line(fd, 30, buf); !l.empty(); l = read_line(fd, 30, buf)) {
+      if (l.find('=') != std::string::npos) lines.push_back(l);
+      if (l.rfind("OK", 0) == 0 || l.rfind("ERR", 0) == 0) break;
+    }
+  }
+  close(fd);
+  return lines;
+}
+
+bool listed(const std::vector<std::string>& lines, const std::string& setting) {
+  for (const std::string& l : lines) {
+    if (l == setting) return true;
+  }
+  return false;
+}
+
+struct CommandRun {
+  int rc;
+  std::string output;
+};
+
+class WriteConfig : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("penscript-write-config-" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    int pipe_fds[2];
+    ASSERT_EQ(pipe(pipe_fds), 0);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO);
+    posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
+    std::vector<std::string> args = {PENSCRIPT_BIN, "vm", "--speed", "1000", "--start", "12,15,4"};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ASSERT_EQ(posix_spawn(&vm_.pid, PENSCRIPT_BIN, &actions, nullptr, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&actions);
+    close(pipe_fds[1]);
+    vm_.out = pipe_fds[0];
+    std::string buf;
+    // Generous: the full binary (libtorch, ASan) can take many seconds to start when loaded.
+    const std::string first = read_line(vm_.out, 90, buf);
+    ASSERT_EQ(first.rfind("serial: /dev/pts/", 0), 0u) << "first line: " << first;
+    pty_ = first.substr(8);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // The default profile with `changes` merged in, as a file.
+  std::string profile(const nlohmann::json& changes) {
+    std::ifstream in(std::string(PENSCRIPT_SOURCE_DIR) + "/profiles/default.json");
+    nlohmann::json p = nlohmann::json::parse(in);
+    p.merge_patch(changes);
+    const fs::path path = dir_ / ("profile-" + std::to_string(++profiles_) + ".json");
+    std::ofstream(path) << p.dump();
+    return path.string();
+  }
+
+  CommandRun write(const std::string& profile_path) {
+    const fs::path log = dir_ / "log.txt";
+    const std::string cmd = std::string(PENSCRIPT_BIN) + " write --port " + pty_ + " --profile " +
+                            profile_path + " --journal " + (dir_ / "journal.db").string() +
+                            " --engine font --margin 40 'Hi' > " + log.string() + " 2>&1";
+    const int rc = std::system(cmd.c_str());
+    std::ifstream in(log);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return {rc, s.str()};
+  }
+
+  fs::path dir_;
+  VmProcess vm_;
+  std::string pty_;
+  int profiles_ = 0;
+};
+
+TEST_F(WriteConfig, TheProfilesSettingsReachTheMachine) {
+  EXPECT_TRUE(listed(listing(pty_), "X.MAX_RATE=1150")) << "the VM starts with the default";
+  const CommandRun ok =
+      write(profile({{"axes", {{"x", {{"max_rate", 900}}}, {"y", {{"jerk", 250}}}}},
+                     {"firmware", {{"compensate_backlash", true}, {"junction", "both"}}}}));
+  ASSERT_EQ(ok.rc, 0) << ok.output;
+  EXPECT_NE(ok.output.find("the profile's settings set"), std::string::npos) << ok.output;
+  const std::vector<std::string> after = listing(pty_);
+  EXPECT_TRUE(listed(after, "X.MAX_RATE=900"));
+  EXPECT_TRUE(listed(after, "Y.JERK=250"));
+  EXPECT_TRUE(listed(after, "X.BACKLASH=41")) << "0.12 mm at 339.65 steps/mm";
+  EXPECT_TRUE(listed(after, "JUNCTION=BOTH"));
+
+  // A value the firmware refuses: the job stops at connect, before the job is even announced;
+  // that setting keeps its value (the lines pushed before the refused one did take effect).
+  const CommandRun refused = write(profile({{"axes", {{"y", {{"max_rate", 50000}}}}}}));
+  EXPECT_NE(refused.rc, 0) << refused.output;
+  EXPECT_NE(refused.output.find("Y.MAX_RATE=50000"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("axes.y.max_rate"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("Nothing moved"), std::string::npos) << refused.output;
+  EXPECT_EQ(refused.output.find("connected:"), std::string::npos) << refused.output;
+  EXPECT_TRUE(listed(listing(pty_), "Y.MAX_RATE=1150"));
+}
+
+}  // namespace
