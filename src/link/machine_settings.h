@@ -18,10 +18,11 @@ std::vector<std::string> firmware_settings(const machine::Profile& profile);
 std::string profile_key_of(const std::string& setting);
 
 // Sets every firmware setting of the profile on a connected machine, reads them back, and reads
-// LIMITS again (the travel may have changed). Replies carry no checksum and plain lines none
-// either, so a setting counts only once a listing after the last push shows exactly its value;
-// damaged lines are pushed again. Throws LinkError saying which setting and what to do when the
-// firmware refuses one, lacks one (an older firmware) or keeps another value. Call it after
+// LIMITS again (the travel may have changed). The settings go out on numbered lines, so a damaged
+// one is refused by its checksum and never half applied; replies carry no checksum, so a setting
+// counts only once a CONFIG listing shows exactly its value, and what is not confirmed is pushed
+// again. Throws LinkError saying which setting and what to do when the firmware refuses one,
+// lacks one or CONFIG itself (an older firmware), or keeps another value. Call it after
 // Streamer::connect() and before the first job.
 void configure_machine(Streamer& streamer, const machine::Profile& profile);
 
