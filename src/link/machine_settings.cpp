@@ -13,12 +13,14 @@ namespace penscript::link {
 
 namespace {
 
-// Bytes of one CONFIG command: on a noisy line a short one is less often damaged (and sent again
-// alone) than one of the firmware's 96 bytes.
-constexpr size_t kMaxPushLine = 48;
-constexpr int kPushes = 8;            // rounds of pushing what is not confirmed yet
+// Bytes of one CONFIG command: the first push packs them into few lines, as each costs a round
+// trip (on a served VM at 1000x real time, a millisecond is a second of machine time); what was not
+// confirmed goes out again in short lines, which a noisy link damages less often.
+constexpr size_t kFirstPushLine = 75;  // + "N<10 digits> " and "*<crc>": the 96 bytes
+constexpr size_t kRetryPushLine = 40;
+constexpr int kPushes = 12;           // rounds of pushing what is not confirmed yet
 constexpr int kAttemptsPerLine = 4;   // sends of one line while the firmware asks for a resend
-constexpr int kReadsPerPush = 3;      // listings after each push, until every setting is confirmed
+constexpr int kReadsPerPush = 4;      // listings after each push, until every setting is confirmed
 constexpr int kRefusalsBelieved = 2;  // the same refusal this often is the firmware's, not damage
 
 const char kReflash[] = "flash the penscript-firmware.uf2 of this build (docs/protocol.md)";
@@ -32,12 +34,12 @@ std::string value_of(const std::string& setting) {
   return eq == std::string::npos ? "" : setting.substr(eq + 1);
 }
 
-// "CONFIG A=1 B=2" commands of at most kMaxPushLine bytes (one setting when it is longer).
-std::vector<std::string> push_lines(const std::vector<std::string>& settings) {
+// "CONFIG A=1 B=2" commands of at most max_bytes (one setting when it is longer).
+std::vector<std::string> push_lines(const std::vector<std::string>& settings, size_t max_bytes) {
   std::vector<std::string> lines;
   std::string line;
   for (const std::string& s : settings) {
-    if (!line.empty() && line.size() + 1 + s.size() > kMaxPushLine) {
+    if (!line.empty() && line.size() + 1 + s.size() > max_bytes) {
       lines.push_back(line);
       line.clear();
     }
@@ -174,7 +176,8 @@ void configure_machine(Streamer& streamer, const machine::Profile& profile) {
     for (const std::string& s : settings) {
       if (confirmed.count(name_of(s)) == 0) to_push.push_back(s);
     }
-    for (const std::string& command : push_lines(to_push)) {
+    for (const std::string& command :
+         push_lines(to_push, push == 0 ? kFirstPushLine : kRetryPushLine)) {
       for (int attempt = 0; attempt < kAttemptsPerLine; ++attempt) {
         Refusal r;
         if (ask(streamer, numbered_line(number, command), nullptr, r)) {
@@ -234,7 +237,15 @@ void configure_machine(Streamer& streamer, const machine::Profile& profile) {
     }
   }
   if (confirmed.size() == wanted.size()) {
-    streamer.read_limits();  // the travel is the profile's now
+    // The travel is the profile's now: LIMITS again, unless it already said so.
+    const MachineInfo& info = streamer.info();
+    const long now[3] = {info.max_x, info.max_y, info.max_z};
+    for (int a = 0; a < 3; ++a) {
+      if (now[a] != profile.axes[a].max_steps()) {
+        streamer.read_limits();
+        break;
+      }
+    }
     return;
   }
   std::string name;
