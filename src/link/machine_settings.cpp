@@ -171,6 +171,34 @@ void configure_machine(Streamer& streamer, const machine::Profile& profile) {
   std::map<std::string, std::string> heard;  // the last value a listing gave each setting
   int no_config = 0;
   bool knows_config = false;  // a push was taken or a listing came: damage, not age, refuses
+  auto read_back = [&](int times) {
+    for (int read = 0; read < times && confirmed.size() < wanted.size(); ++read) {
+      std::vector<Message> lines;
+      Refusal r;
+      if (!ask(streamer, "CONFIG\n", &lines, r)) {
+        if (!knows_config && r.line == "ERR 3 unknown command" &&
+            ++no_config >= kRefusalsBelieved) {
+          throw LinkError(
+              "the machine's firmware has no CONFIG command (it is older than this penscript), "
+              "so it would write with its built-in settings instead of the profile's; " +
+              std::string(kReflash) + ". Nothing moved");
+        }
+        continue;
+      }
+      for (const Message& m : lines) {
+        const std::string name = name_of(m.line);
+        if (name.size() == m.line.size()) continue;  // not a setting
+        knows_config = true;
+        heard[name] = value_of(m.line);
+        const auto w = wanted.find(name);
+        if (w != wanted.end() && w->second == heard[name]) confirmed.insert(name);
+      }
+    }
+  };
+  // What already holds the profile's value is not sent: each line is a round trip, and a machine
+  // whose settings are the profile's (a VM booted from it, a Pico with the default profile) then
+  // costs one listing.
+  read_back(1);
   for (int push = 0; push < kPushes && confirmed.size() < wanted.size(); ++push) {
     std::vector<std::string> to_push;
     for (const std::string& s : settings) {
@@ -213,28 +241,7 @@ void configure_machine(Streamer& streamer, const machine::Profile& profile) {
         break;
       }
     }
-    for (int read = 0; read < kReadsPerPush && confirmed.size() < wanted.size(); ++read) {
-      std::vector<Message> lines;
-      Refusal r;
-      if (!ask(streamer, "CONFIG\n", &lines, r)) {
-        if (!knows_config && r.line == "ERR 3 unknown command" &&
-            ++no_config >= kRefusalsBelieved) {
-          throw LinkError(
-              "the machine's firmware has no CONFIG command (it is older than this penscript), "
-              "so it would write with its built-in settings instead of the profile's; " +
-              std::string(kReflash) + ". Nothing moved");
-        }
-        continue;
-      }
-      for (const Message& m : lines) {
-        const std::string name = name_of(m.line);
-        if (name.size() == m.line.size()) continue;  // not a setting
-        knows_config = true;
-        heard[name] = value_of(m.line);
-        const auto w = wanted.find(name);
-        if (w != wanted.end() && w->second == heard[name]) confirmed.insert(name);
-      }
-    }
+    read_back(kReadsPerPush);
   }
   if (confirmed.size() == wanted.size()) {
     // The travel is the profile's now: LIMITS again, unless it already said so.
