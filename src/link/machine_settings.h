@@ -21,9 +21,9 @@ std::string profile_key_of(const std::string& setting);
 // hold, as a first listing shows), reads them back, and reads LIMITS again if the travel changed.
 // The settings go out on numbered lines, so a damaged one is refused by its checksum and never
 // half applied; replies carry no checksum, so a setting counts only once a CONFIG listing shows
-// exactly its value, and what is not confirmed is pushed again. Throws LinkError saying which setting and what to do when the firmware refuses one,
-// lacks one or CONFIG itself (an older firmware), or keeps another value. Call it after
-// Streamer::connect() and before the first job.
+// exactly its value, and what is not confirmed is pushed again. Throws LinkError saying which
+// setting and what to do when the firmware refuses one, lacks one or CONFIG itself (an older
+// firmware), or keeps another value. Call it after Streamer::connect() and before the first job.
 void configure_machine(Streamer& streamer, const machine::Profile& profile);
 
 }  // namespace penscript::link
