@@ -175,37 +175,42 @@ function uln_cols() = min(uln_count, 3);
 function uln_rows() = ceil(uln_count / 3);
 function electronics_size() = [uln_cols() * (uln_l + 4) + 8, uln_rows() * (uln_w + 4) + pico_w + 16];
 
-// Four rings on a rectangle of hole centres (2D: the mount is made of two extrusions, which
-// CGAL joins in seconds where 28 cylinders took half a minute).
-module standoff_rings(spacing, hole) {
-  for (sx = [-1, 1], sy = [-1, 1]) translate([sx * spacing[0] / 2, sy * spacing[1] / 2])
-    difference() {
-      circle(d = hole + 4, $fn = 20);
-      circle(d = hole, $fn = 12);
-    }
-}
-module standoff_holes_2d(spacing, hole) {
-  for (sx = [-1, 1], sy = [-1, 1]) translate([sx * spacing[0] / 2, sy * spacing[1] / 2]) circle(d = hole, $fn = 12);
+// Four discs (or holes) on a rectangle of hole centres, in 2D: the mount is made of extrusions,
+// which CGAL joins in seconds where 28 cylinders took half a minute. Post n (0..4 * boards + 3) is
+// turned by n/29 of a disc's segment, so no two posts' corners share an x or a y: where three
+// corners lined up, OpenSCAD triangulated the plate's top face with a zero-area triangle.
+module standoff_circles(spacing, d, fn, first_post) {
+  for (k = [0:3]) translate([(k % 2 - 0.5) * spacing[0], (floor(k / 2) - 0.5) * spacing[1]])
+    rotate((first_post + k) / 29 * 360 / 20) circle(d = d, $fn = fn);
 }
 function uln_pos(i) = [4 + (i % 3 + 0.5) * (uln_l + 4), 4 + (floor(i / 3) + 0.5) * (uln_w + 4)];
 function pico_pos() = [electronics_size()[0] / 2, electronics_size()[1] - pico_w / 2 - 6];
 
 // A plate for the foam board (four M3 screws or double-sided tape) with posts for the boards.
+// One body: the solid posts are unioned with the plate (sunk 0.01 mm into it), then each screw hole
+// is cut once through both. Holes cut separately in the plate and in a ring on top of it would
+// leave two walls on one cylinder, which do not meet exactly once rounded, and the STL would get
+// slivers and edges that are not shared by exactly two triangles.
 module electronics_mount() {
   s = electronics_size();
   t = 2.5;
   post = 5;
-  linear_extrude(t) difference() {
-    square([s[0], s[1]]);
-    for (x = [5, s[0] - 5], y = [5, s[1] - 5]) translate([x, y]) circle(d = m3_clear, $fn = 16);
-    for (i = [0:uln_count - 1]) translate(uln_pos(i)) {
-      standoff_holes_2d(uln_holes, m3_tap);
-      square([uln_l - 14, uln_w - 14], center = true);  // saves filament under the boards
+  difference() {
+    union() {
+      linear_extrude(t) difference() {
+        square([s[0], s[1]]);
+        for (x = [5, s[0] - 5], y = [5, s[1] - 5]) translate([x, y]) circle(d = m3_clear, $fn = 16);
+        for (i = [0:uln_count - 1]) translate(uln_pos(i))
+          square([uln_l - 14, uln_w - 14], center = true);  // saves filament under the boards
+      }
+      translate([0, 0, t - 0.01]) linear_extrude(post + 0.01) {
+        for (i = [0:uln_count - 1]) translate(uln_pos(i)) standoff_circles(uln_holes, m3_tap + 4, 20, 4 * i);
+        translate(pico_pos()) standoff_circles(pico_holes, m2_tap + 4, 20, 4 * uln_count);
+      }
     }
-    translate(pico_pos()) standoff_holes_2d(pico_holes, m2_tap);
-  }
-  translate([0, 0, t - 0.01]) linear_extrude(post + 0.01) {
-    for (i = [0:uln_count - 1]) translate(uln_pos(i)) standoff_rings(uln_holes, m3_tap);
-    translate(pico_pos()) standoff_rings(pico_holes, m2_tap);
+    translate([0, 0, -1]) linear_extrude(t + post + 2) {
+      for (i = [0:uln_count - 1]) translate(uln_pos(i)) standoff_circles(uln_holes, m3_tap, 12, 4 * i);
+      translate(pico_pos()) standoff_circles(pico_holes, m2_tap, 12, 4 * uln_count);
+    }
   }
 }
