@@ -105,6 +105,79 @@ TEST(StlMesh, DegenerateTriangleIsReported) {
   EXPECT_EQ(check_manifold(m).degenerate, 1u);
 }
 
+// Each rule of a closed two-manifold on its own, on tiny hand-made STLs read back as a file is.
+Mesh translated(Mesh m, const Vec3& by) {
+  for (auto& t : m.triangles)
+    for (auto& v : t)
+      for (int c = 0; c < 3; ++c) v[c] += by[c];
+  return m;
+}
+
+// The cube with its top front edge (corners 4 and 5) split at `mid`: the top face's first
+// triangle becomes two, and the triangle (4, 5, mid) fills the gap. Every edge is still on two
+// triangles running opposite ways, so only the area rule can refuse it.
+Mesh cube_with_split_edge(const Vec3& mid) {
+  Mesh m = cube(1);
+  const Vec3 c4{0, 0, 1}, c5{1, 0, 1}, c6{1, 1, 1};
+  m.triangles[2] = {c4, mid, c6};
+  m.triangles.push_back({mid, c5, c6});
+  m.triangles.push_back({c4, c5, mid});
+  return m;
+}
+
+// Binary, as OpenSCAD exports the parts: float coordinates, so 1 nm off a line survives (ASCII
+// here prints 6 digits).
+ManifoldReport read_back(const Mesh& m) {
+  return check_manifold(parse_stl(to_binary(m)));
+}
+
+TEST(StlMesh, BodiesTouchingAlongAnEdgeAreRefused) {
+  // Two cubes meeting along the line x = y = 1: that edge is on four triangles. Slicers repair
+  // this by guessing; the check must not call it closed.
+  Mesh m = cube(1);
+  const Mesh other = translated(cube(1), {1, 1, 0});
+  m.triangles.insert(m.triangles.end(), other.triangles.begin(), other.triangles.end());
+  const ManifoldReport r = read_back(m);
+  EXPECT_EQ(r.overused_edges, 1u);
+  EXPECT_EQ(r.open_edges, 0u);
+  EXPECT_EQ(r.misoriented_edges, 0u);
+  EXPECT_EQ(r.zero_area, 0u);
+  EXPECT_FALSE(r.closed());
+}
+
+TEST(StlMesh, ApartTheSameTwoCubesAreClosed) {
+  Mesh m = cube(1);
+  const Mesh other = translated(cube(1), {1.5, 1.5, 0});
+  m.triangles.insert(m.triangles.end(), other.triangles.begin(), other.triangles.end());
+  EXPECT_TRUE(read_back(m).closed());
+}
+
+TEST(StlMesh, ZeroAreaTriangleIsRefusedThoughEveryEdgeIsShared) {
+  const ManifoldReport r = read_back(cube_with_split_edge({0.5, 0, 1}));  // mid on the edge
+  EXPECT_EQ(r.open_edges + r.overused_edges + r.misoriented_edges + r.degenerate, 0u);
+  EXPECT_EQ(r.zero_area, 1u);
+  EXPECT_FALSE(r.closed());
+}
+
+TEST(StlMesh, ZeroAreaMeansLowerThanATenthOfAMicron) {
+  // 1 nm off the line is float noise, not a face; 10 um is a thin face of a real part.
+  EXPECT_EQ(read_back(cube_with_split_edge({0.5, 0, 1 + 1e-6})).zero_area, 1u);
+  const ManifoldReport thin = read_back(cube_with_split_edge({0.5, 0, 1 + 1e-2}));
+  EXPECT_EQ(thin.zero_area, 0u);
+  EXPECT_TRUE(thin.closed());
+}
+
+TEST(StlMesh, OrientationMustAgreeAcrossEveryEdge) {
+  // The split cube is consistently oriented; turn the filling triangle round and its three edges
+  // each run the same way as their neighbour's.
+  Mesh m = cube_with_split_edge({0.5, 0, 1 + 1e-2});
+  std::swap(m.triangles.back()[1], m.triangles.back()[2]);
+  const ManifoldReport r = read_back(m);
+  EXPECT_EQ(r.misoriented_edges, 3u);
+  EXPECT_EQ(r.open_edges + r.overused_edges + r.zero_area, 0u);
+  EXPECT_FALSE(r.closed());
+}
+
 TEST(StlMesh, BrokenFilesGiveClearErrors) {
   const std::string bin = to_binary(cube(1));
   EXPECT_THROW(parse_stl(bin.substr(0, bin.size() - 7)), StlError);  // truncated binary

@@ -1,5 +1,6 @@
-// stl_check [--bed X,Y,Z] FILE.stl...: for each file, whether it is a closed, consistently
-// oriented surface and fits the bed lying as exported. Exit status 1 when any file fails.
+// stl_check [--bed X,Y,Z] FILE.stl...: for each file, whether it is a closed two-manifold (every
+// edge on exactly two triangles running opposite ways, no zero-area face), outside out, and fits
+// the bed lying as exported. Exit status 1 when any file fails.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -42,8 +43,9 @@ int main(int argc, char** argv) {
                   fits ? "" : ", DOES NOT FIT THE BED (or not lying on z = 0)");
       if (!m.closed())
         std::printf(
-            "     open edges %zu, edges on 3+ triangles %zu, misoriented %zu, degenerate %zu\n",
-            m.open_edges, m.overused_edges, m.misoriented_edges, m.degenerate);
+            "     open edges %zu, edges on 3+ triangles %zu, misoriented %zu, degenerate %zu, "
+            "zero-area %zu\n",
+            m.open_edges, m.overused_edges, m.misoriented_edges, m.degenerate, m.zero_area);
     } catch (const hardware::StlError& e) {
       std::printf("FAIL %s\n", e.what());
       all_good = false;

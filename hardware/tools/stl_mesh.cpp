@@ -29,6 +29,21 @@ struct VecHash {
   }
 };
 
+// The distance from the triangle's longest edge to its opposite corner: twice its area over that
+// edge's length.
+double height(const Triangle& t) {
+  double longest = 0;
+  for (int e = 0; e < 3; ++e) {
+    const Vec3 &p = t[e], &q = t[(e + 1) % 3];
+    longest = std::max(longest, std::hypot(q[0] - p[0], q[1] - p[1], q[2] - p[2]));
+  }
+  const Vec3 u{t[1][0] - t[0][0], t[1][1] - t[0][1], t[1][2] - t[0][2]};
+  const Vec3 v{t[2][0] - t[0][0], t[2][1] - t[0][1], t[2][2] - t[0][2]};
+  const double twice_area =
+      std::hypot(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]);
+  return longest > 0 ? twice_area / longest : 0;
+}
+
 bool looks_binary(const std::string& bytes) {
   if (bytes.size() < kHeader + 4) return false;
   uint32_t count = 0;
@@ -152,6 +167,7 @@ ManifoldReport check_manifold(const Mesh& mesh) {
       ++r.degenerate;
       continue;
     }
+    if (height(t) < kZeroAreaHeightMm) ++r.zero_area;  // still part of the surface: count its edges
     for (int e = 0; e < 3; ++e) {
       uint32_t p = a[e], q = a[(e + 1) % 3];
       auto& count = edges[(static_cast<uint64_t>(std::min(p, q)) << 32) | std::max(p, q)];
