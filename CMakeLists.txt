@@ -20,6 +20,7 @@ option(PENSCRIPT_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 include(cmake/warnings.cmake)
 include(CTest)
+include(cmake/test_tools.cmake)
 
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -36,7 +36,9 @@ endif()
 find_program(PENSCRIPT_CLANGXX NAMES clang++ clang++-14)
 find_program(PENSCRIPT_CLANG NAMES clang clang-14)
 if(NOT PENSCRIPT_CLANGXX OR NOT PENSCRIPT_CLANG)
-  message(STATUS "fuzz: clang++ not found, fuzz targets skipped (apt-get install clang libclang-rt-14-dev)")
+  # Skipped, or failed where every test tool is required (cmake/test_tools.cmake).
+  penscript_tool_missing_test(NAME fuzz_build TOOL "clang and clang++" LABELS fuzz
+                              HINT "scripts/setup.sh installs clang libclang-rt-14-dev")
   return()
 endif()
 

@@ -44,9 +44,9 @@ file(GLOB_RECURSE scad_sources CONFIGURE_DEPENDS ${scad_dir}/*.scad)
 set(profile ${CMAKE_SOURCE_DIR}/profiles/default.json)
 
 if(NOT OPENSCAD_EXECUTABLE)
-  message(STATUS "hardware: openscad not found, the CAD tests report as skipped (scripts/setup.sh installs it)")
-  add_test(NAME cad_openscad_missing COMMAND ${CMAKE_COMMAND} -E echo "openscad not installed: CAD checks skipped")
-  set_tests_properties(cad_openscad_missing PROPERTIES LABELS cad SKIP_REGULAR_EXPRESSION "skipped")
+  # Skipped, or failed where every test tool is required (cmake/test_tools.cmake).
+  penscript_tool_missing_test(NAME cad_openscad_missing TOOL openscad LABELS cad
+                              HINT "scripts/setup.sh installs it")
   return()
 endif()
 

@@ -14,10 +14,15 @@ if(NOT PENSCRIPT_FIRMWARE)
   message(STATUS "rp2040: PENSCRIPT_FIRMWARE is OFF, not cross-building the Pico firmware")
   return()
 endif()
+# Without the cross compiler, node or rp2040js the emulator test cannot run: it is then skipped,
+# or failed where every test tool is required (cmake/test_tools.cmake).
 find_program(PENSCRIPT_ARM_GXX arm-none-eabi-g++)
 if(NOT PENSCRIPT_ARM_GXX)
-  message(STATUS "rp2040: arm-none-eabi-g++ not found, skipping the Pico firmware "
-                 "(apt install gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib)")
+  message(STATUS "rp2040: arm-none-eabi-g++ not found, not building the Pico firmware")
+  if(BUILD_TESTING)
+    penscript_tool_missing_test(NAME rp2040_emulator TOOL arm-none-eabi-g++ LABELS "firmware;emulator"
+      HINT "scripts/setup.sh installs gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib")
+  endif()
   return()
 endif()
 
@@ -49,14 +54,17 @@ ExternalProject_Add_Step(penscript_rp2040_firmware copy_images
 find_program(PENSCRIPT_NODE node)
 if(BUILD_TESTING AND PENSCRIPT_NODE AND EXISTS ${PROJECT_SOURCE_DIR}/node_modules/rp2040js)
   file(GLOB rp2040_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/rp2040/*.test.mjs)
-  if(rp2040_tests)
-    add_test(NAME rp2040_emulator
-      COMMAND ${PENSCRIPT_NODE} --test --test-concurrency=1 ${rp2040_tests}
-      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(rp2040_emulator PROPERTIES
-      LABELS "firmware;emulator" TIMEOUT 600
-      ENVIRONMENT "PENSCRIPT_UF2=${PENSCRIPT_PICO_DIR}/penscript-firmware.uf2;PENSCRIPT_UF2_TEST=${PENSCRIPT_PICO_DIR}/penscript-firmware-test.uf2;PENSCRIPT_UF2_BRINGUP=${PENSCRIPT_PICO_DIR}/penscript-bringup.uf2;PENSCRIPT_PROTOCOL_CASES=${PROJECT_SOURCE_DIR}/tests/protocol/cases.json")
+  if(NOT rp2040_tests)
+    message(FATAL_ERROR "rp2040: no tests/rp2040/*.test.mjs")
   endif()
+  add_test(NAME rp2040_emulator
+    COMMAND ${PENSCRIPT_NODE} --test --test-reporter=tap --test-concurrency=1 ${rp2040_tests}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # A test that skips itself makes the run "skipped" (when nothing failed), never "passed".
+  set_tests_properties(rp2040_emulator PROPERTIES
+    LABELS "firmware;emulator" TIMEOUT 600 SKIP_REGULAR_EXPRESSION "${PENSCRIPT_NODE_SKIP_REGEX}"
+    ENVIRONMENT "PENSCRIPT_UF2=${PENSCRIPT_PICO_DIR}/penscript-firmware.uf2;PENSCRIPT_UF2_TEST=${PENSCRIPT_PICO_DIR}/penscript-firmware-test.uf2;PENSCRIPT_UF2_BRINGUP=${PENSCRIPT_PICO_DIR}/penscript-bringup.uf2;PENSCRIPT_PROTOCOL_CASES=${PROJECT_SOURCE_DIR}/tests/protocol/cases.json")
 elseif(BUILD_TESTING)
-  message(STATUS "rp2040: node or node_modules/rp2040js missing, the emulator tests are not registered")
+  penscript_tool_missing_test(NAME rp2040_emulator TOOL "node and node_modules/rp2040js"
+                              LABELS "firmware;emulator" HINT "scripts/setup.sh runs npm ci")
 endif()
