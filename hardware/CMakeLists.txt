@@ -69,11 +69,14 @@ add_test(NAME cad_assembly_evaluates
   COMMAND ${CMAKE_COMMAND} -DOPENSCAD=${OPENSCAD_EXECUTABLE} -DSCAD=${scad_dir}/assembly.scad
           -DOUT=${test_out}/assembly.echo -P ${run})
 set_tests_properties(cad_profile_matches_params cad_fit cad_assembly_evaluates PROPERTIES LABELS cad TIMEOUT 120)
-# The warning check itself: a file that uses an undefined variable must fail the run.
+# The warning check itself: a file that uses an undefined variable renders (OpenSCAD exits 0), and
+# run_openscad.cmake must refuse it for its warning; a failure for any other reason fails the test.
 add_test(NAME cad_warnings_fail_the_build
-  COMMAND ${CMAKE_COMMAND} -DOPENSCAD=${OPENSCAD_EXECUTABLE} -DSCAD=${scad_dir}/tests/data/warns.scad
-          -DOUT=${test_out}/warns.stl -P ${run})
-set_tests_properties(cad_warnings_fail_the_build PROPERTIES LABELS cad WILL_FAIL TRUE TIMEOUT 60)
+  COMMAND ${CMAKE_COMMAND} -DRUN=${run} -DOPENSCAD=${OPENSCAD_EXECUTABLE}
+          -DSCAD=${scad_dir}/tests/data/warns.scad -DOUT=${test_out}/warns.stl
+          "-DEXPECT=WARNING: Ignoring unknown variable 'size_that_is_not_defined'"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_refusal.cmake)
+set_tests_properties(cad_warnings_fail_the_build PROPERTIES LABELS cad TIMEOUT 60)
 
 # ---- hardware_stl: every part as STL, then the checker over all of them -------------------------
 set(stl_dir ${CMAKE_CURRENT_BINARY_DIR}/stl)
