@@ -11,15 +11,14 @@ endif()
 include(GoogleTest)
 function(penscript_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
-  # While several people work in one tree a test file may not exist yet: skip that test with a
-  # warning, except in CI, where a missing file is a real error.
+  # A test whose source is missing is an error, named here: dropping it would let every other test
+  # pass without it.
   foreach(src IN LISTS T_SOURCES)
     if(NOT IS_ABSOLUTE ${src})
       set(src ${CMAKE_CURRENT_SOURCE_DIR}/${src})
     endif()
-    if(NOT EXISTS ${src} AND NOT DEFINED ENV{CI})
-      message(WARNING "${name}: ${src} does not exist yet; test skipped")
-      return()
+    if(NOT EXISTS ${src})
+      message(FATAL_ERROR "${name}: ${src} does not exist")
     endif()
   endforeach()
   add_executable(${name} ${T_SOURCES})
