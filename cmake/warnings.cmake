@@ -23,5 +23,8 @@ function(penscript_test name)
   endforeach()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock penscript_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  # GoogleTest's discovered tests report a GTEST_SKIP() as skipped; a test that looks for a tool
+  # reads PENSCRIPT_REQUIRE_TEST_TOOLS (cmake/test_tools.cmake) to fail instead.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS unit ENVIRONMENT "${PENSCRIPT_TEST_TOOLS_ENV}")
 endfunction()

@@ -25,6 +25,10 @@ if(BUILD_TESTING)
                    LIBS penscript_server)
     penscript_test(server_drawing_tests SOURCES tests/drawing_api_test.cpp LIBS penscript_server)
     penscript_test(server_styles_api_tests SOURCES tests/styles_api_test.cpp LIBS penscript_server)
+    # Whether the server must offer the network: a build with it that does not is a failure.
+    if(TARGET penscript_rnn)
+      target_compile_definitions(server_styles_api_tests PRIVATE PENSCRIPT_TEST_HAS_RNN=1)
+    endif()
   endif()
   # Post-training from the Styles page on a tiny network. Not penscript_test(): libtorch's
   # process-lifetime allocations look like leaks to LeakSanitizer (src/synth/rnn/CMakeLists.txt),

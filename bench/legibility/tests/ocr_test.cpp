@@ -45,7 +45,13 @@ TEST(Ocr, RunReturnsTheCommandsOutput) {
 }
 
 TEST(Ocr, LeavesTheRenderedPictureBehind) {
-  if (legibility::run("command -v rsvg-convert").empty()) GTEST_SKIP() << "no rsvg-convert";
+  if (legibility::run("command -v rsvg-convert").empty()) {
+    // A tool from outside the build: required in the test command (cmake/test_tools.cmake).
+    const char* required = std::getenv("PENSCRIPT_REQUIRE_TEST_TOOLS");
+    if (required && std::string(required) == "1")
+      FAIL() << "rsvg-convert is not installed (scripts/setup.sh installs librsvg2-bin)";
+    GTEST_SKIP() << "rsvg-convert is not installed (scripts/setup.sh installs librsvg2-bin)";
+  }
   char dir[] = "/tmp/ocr_test_XXXXXX";
   ASSERT_NE(mkdtemp(dir), nullptr);
   legibility::ocr(two_strokes(), 2.5, dir, "line");

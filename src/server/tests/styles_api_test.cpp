@@ -221,7 +221,12 @@ TEST_F(StylesApiTest, PreviewPrimedFromAStoredLine) {
   json engines = get("/api/engines");
   bool has_rnn = false;
   for (const json& e : engines["engines"]) has_rnn |= e == "rnn";
-  if (!has_rnn) GTEST_SKIP() << "this build has no network engine";
+#ifdef PENSCRIPT_TEST_HAS_RNN
+  ASSERT_TRUE(has_rnn) << "built with the network, but the server does not offer it: " << engines;
+#else
+  ASSERT_FALSE(has_rnn) << engines;
+  GTEST_SKIP() << "this build has no network engine (PENSCRIPT_TORCH=OFF)";
+#endif
   json p = post("/api/preview", {{"text", "hi"}, {"engine", "rnn"}, {"style", style}});
   ASSERT_EQ(p["pages"].size(), 1u) << p.dump();
   EXPECT_GT(p["pen_down_mm"].get<double>(), 1.0);
