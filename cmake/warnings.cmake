@@ -7,10 +7,18 @@ if(PENSCRIPT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# penscript_test(NAME sources... LIBS libs...) — one GoogleTest binary, registered with CTest.
+# penscript_test(NAME SOURCES sources... LIBS libs... [LABELS labels] [TIMEOUT s]) — one
+# GoogleTest binary, registered with CTest (label unit unless told).
 include(GoogleTest)
 function(penscript_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
+  set(timeout)
+  if(T_TIMEOUT)
+    set(timeout TIMEOUT ${T_TIMEOUT})
+  endif()
   # A test whose source is missing is an error, named here: dropping it would let every other test
   # pass without it.
   foreach(src IN LISTS T_SOURCES)
@@ -26,5 +34,5 @@ function(penscript_test name)
   # GoogleTest's discovered tests report a GTEST_SKIP() as skipped; a test that looks for a tool
   # reads PENSCRIPT_REQUIRE_TEST_TOOLS (cmake/test_tools.cmake) to fail instead.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS unit ENVIRONMENT "${PENSCRIPT_TEST_TOOLS_ENV}")
+                       PROPERTIES LABELS "${T_LABELS}" ${timeout} ENVIRONMENT "${PENSCRIPT_TEST_TOOLS_ENV}")
 endfunction()
