@@ -46,15 +46,31 @@ if(BUILD_TESTING)
 endif()
 
 # The browser tests: headless Debian Chromium (playwright-core) drives `penscript serve` on the VM.
-# Each skips itself when chromium is missing.
+# Without Chromium each skips itself, reported by CTest as skipped, or fails where every test tool
+# is required (cmake/test_tools.cmake); without node the test stands in for itself the same way.
 find_program(PENSCRIPT_NODE node)
+function(penscript_node_test name file timeout)
+  if(NOT BUILD_TESTING)
+    return()
+  endif()
+  if(NOT EXISTS ${PROJECT_SOURCE_DIR}/tests/browser/${file})
+    message(FATAL_ERROR "${name}: tests/browser/${file} does not exist")
+  endif()
+  if(NOT PENSCRIPT_NODE)
+    penscript_tool_missing_test(NAME ${name} TOOL node HINT "scripts/setup.sh installs nodejs")
+    return()
+  endif()
+  add_test(NAME ${name}
+           COMMAND ${PENSCRIPT_NODE} --test --test-reporter=tap
+                   ${PROJECT_SOURCE_DIR}/tests/browser/${file}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout}
+    SKIP_REGULAR_EXPRESSION "${PENSCRIPT_NODE_SKIP_REGEX}"
+    ENVIRONMENT "PENSCRIPT_BIN=${PROJECT_BINARY_DIR}/penscript;PENSCRIPT_SOURCE_DIR=${PROJECT_SOURCE_DIR};${PENSCRIPT_TEST_TOOLS_ENV}")
+endfunction()
 function(penscript_browser_test name file timeout)
-  if(BUILD_TESTING AND PENSCRIPT_NODE AND TARGET penscript_server
-     AND EXISTS ${PROJECT_SOURCE_DIR}/tests/browser/${file})
-    add_test(NAME ${name} COMMAND ${PENSCRIPT_NODE} --test ${PROJECT_SOURCE_DIR}/tests/browser/${file}
-             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} ENVIRONMENT
-                         "PENSCRIPT_BIN=${PROJECT_BINARY_DIR}/penscript;PENSCRIPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(TARGET penscript_server)
+    penscript_node_test(${name} ${file} ${timeout})
   endif()
 endfunction()
 penscript_browser_test(browser_ui ui.test.mjs 300)
@@ -62,10 +78,7 @@ penscript_browser_test(browser_drawings drawings.test.mjs 300)
 
 # The Styles page: its prompt lines cover every character (node only), capture in the browser, and
 # post-training from it (needs the network).
-if(BUILD_TESTING AND PENSCRIPT_NODE)
-  add_test(NAME web_prompts COMMAND ${PENSCRIPT_NODE} --test
-                                    ${PROJECT_SOURCE_DIR}/tests/browser/prompts.test.mjs)
-endif()
+penscript_node_test(web_prompts prompts.test.mjs 60)
 penscript_browser_test(browser_capture capture.test.mjs 300)
 if(TARGET penscript_rnn)
   penscript_browser_test(browser_adapt adapt.test.mjs 600)

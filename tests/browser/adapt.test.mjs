@@ -10,7 +10,7 @@ import { spawnSync } from 'node:child_process';
 import { mkdtempSync, mkdirSync, existsSync, readFileSync, writeFileSync, symlinkSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { penscript, chromiumPath, startServer, launchBrowser, writeOnCanvas } from './harness.mjs';
+import { penscript, canRun, startServer, launchBrowser, writeOnCanvas } from './harness.mjs';
 
 const repo = process.env.PENSCRIPT_SOURCE_DIR;
 
@@ -31,7 +31,8 @@ function record(text) {
 }
 
 // A data folder (PENSCRIPT_DATA) with the shipped profiles, fonts and UI, and a tiny network that
-// knows the prompts' characters. Returns null when this penscript cannot train (no libtorch).
+// knows the prompts' characters. CTest runs this test only with a penscript that has the network,
+// so any training error is a failure.
 function tinyDataDir() {
   const dir = mkdtempSync(path.join(tmpdir(), 'penscript-adapt-ui-'));
   for (const shipped of ['profiles', 'data', 'web']) symlinkSync(path.join(repo, shipped), path.join(dir, shipped));
@@ -45,10 +46,7 @@ function tinyDataDir() {
                                   '--steps', '1', '--batch', '2', '--hidden', '12', '--layers', '2', '--window', '2',
                                   '--mixtures', '3', '--valid-lines', '2', '--validate-every', '1', '--threads', '1'],
                       { encoding: 'utf8', env: { ...process.env, ASAN_OPTIONS: 'detect_leaks=0' } });
-  if (r.status !== 0) {
-    if (/train/.test(r.stderr) && /not|unknown|extra/i.test(r.stderr)) return null;
-    throw new Error('penscript train failed: ' + r.stdout + r.stderr);
-  }
+  if (r.status !== 0) throw new Error('penscript train failed: ' + r.stdout + r.stderr);
   return dir;
 }
 
@@ -60,15 +58,8 @@ async function saveLine(page) {
 }
 
 test('post-train a style from the Styles page', { timeout: 560000 }, async (t) => {
-  if (!penscript || !repo || !existsSync(chromiumPath)) {
-    t.skip('needs PENSCRIPT_BIN, PENSCRIPT_SOURCE_DIR and Debian chromium');
-    return;
-  }
+  if (!canRun(t, ['PENSCRIPT_SOURCE_DIR'])) return;
   const data = tinyDataDir();
-  if (!data) {
-    t.skip('this penscript has no network (built without libtorch)');
-    return;
-  }
   const { child, url } = await startServer({ dir: data, env: { PENSCRIPT_DATA: data, ASAN_OPTIONS: 'detect_leaks=0' } });
   const browser = await launchBrowser();
   try {

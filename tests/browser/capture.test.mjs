@@ -4,17 +4,13 @@
 // stored line appears on the Write page as a style to prime the network from.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync } from 'node:fs';
-import { penscript, chromiumPath, startServer, launchBrowser, writeOnCanvas } from './harness.mjs';
+import { canRun, startServer, launchBrowser, writeOnCanvas } from './harness.mjs';
 
 
 const sampleCount = (page) => page.locator('#cap-samples li[data-id]').count();
 
 test('capture a line of handwriting in the browser', { timeout: 240000 }, async (t) => {
-  if (!penscript || !existsSync(chromiumPath)) {
-    t.skip('needs PENSCRIPT_BIN and Debian chromium');
-    return;
-  }
+  if (!canRun(t)) return;
   const { child, url } = await startServer({ prefix: 'penscript-capture-' });
   const browser = await launchBrowser();
   try {

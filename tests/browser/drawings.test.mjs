@@ -5,9 +5,9 @@
 // UPDATE_SCREENSHOT=1 saves docs/images/web-ui-drawing.png.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync, copyFileSync } from 'node:fs';
+import { copyFileSync } from 'node:fs';
 import path from 'node:path';
-import { penscript, chromiumPath, startServer, launchBrowser } from './harness.mjs';
+import { canRun, startServer, launchBrowser } from './harness.mjs';
 
 const repo = process.env.PENSCRIPT_SOURCE_DIR;
 
@@ -28,10 +28,7 @@ async function waitForHandleAt(page, x, y) {
 }
 
 test('place a signature under a letter and write both', { timeout: 280000 }, async (t) => {
-  if (!penscript || !existsSync(chromiumPath)) {
-    t.skip('needs PENSCRIPT_BIN and Debian chromium');
-    return;
-  }
+  if (!canRun(t, ['PENSCRIPT_SOURCE_DIR'])) return;
   const { child, url, dir } = await startServer({ prefix: 'penscript-ui-drawing-' });
   const browser = await launchBrowser();
   try {

@@ -10,8 +10,22 @@ import { chromium } from 'playwright-core';
 export const penscript = process.env.PENSCRIPT_BIN;
 export const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
 
-// Whether this machine can run the browser tests (they skip themselves otherwise).
-export const canRun = () => Boolean(penscript) && existsSync(chromiumPath);
+// Whether the browser test `t` can run here. penscript is built by CTest, which sets PENSCRIPT_BIN:
+// without it the test fails. Chromium is a tool from outside the build (scripts/setup.sh installs
+// it): without it the test is skipped (CTest reports it as skipped), or fails where every test
+// tool is required (PENSCRIPT_REQUIRE_TEST_TOOLS=1: the test command, CI). `also` names other
+// environment variables the test needs, set by CTest like PENSCRIPT_BIN.
+export function canRun(t, also = []) {
+  for (const name of ['PENSCRIPT_BIN', ...also]) {
+    if (!process.env[name]) throw new Error(`${name} is not set: run the browser tests through CTest`);
+  }
+  if (!existsSync(penscript)) throw new Error(`PENSCRIPT_BIN ${penscript} does not exist: build it first`);
+  if (existsSync(chromiumPath)) return true;
+  const missing = `${chromiumPath} does not exist (Debian's chromium; scripts/setup.sh installs it, CHROMIUM= names another)`;
+  if (process.env.PENSCRIPT_REQUIRE_TEST_TOOLS === '1') throw new Error(missing);
+  t.skip(missing);
+  return false;
+}
 
 // Starts `penscript serve` with its database in `dir` (default: a new temporary folder named
 // after `prefix`) and `env` added to the environment; resolves { child, url, dir }.

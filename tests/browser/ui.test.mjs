@@ -3,17 +3,14 @@
 // progress reach 100 %, and saves a screenshot (docs/images/web-ui.png when UPDATE_SCREENSHOT=1).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync, copyFileSync } from 'node:fs';
+import { copyFileSync } from 'node:fs';
 import path from 'node:path';
-import { penscript, chromiumPath, startServer, launchBrowser } from './harness.mjs';
+import { canRun, startServer, launchBrowser } from './harness.mjs';
 
 const repo = process.env.PENSCRIPT_SOURCE_DIR;
 
 test('write on the virtual machine from the browser', { timeout: 240000 }, async (t) => {
-  if (!penscript || !existsSync(chromiumPath)) {
-    t.skip('needs PENSCRIPT_BIN and Debian chromium');
-    return;
-  }
+  if (!canRun(t)) return;
   const { child, url, dir } = await startServer({ prefix: 'penscript-ui-' });
   const browser = await launchBrowser();
   try {

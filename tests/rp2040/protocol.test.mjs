@@ -88,7 +88,14 @@ export function runCase(c, defaults, uf2 = imagePath('PENSCRIPT_UF2_TEST')) {
   return '';
 }
 
-describe('shared protocol cases', { skip: casesFile && existsSync(casesFile) ? false : 'tests/protocol/cases.json not found' }, () => {
+// The cases are in the repository and CTest names them: without them this is a failed test (one
+// the runner counts, unlike an error in a describe), not a skip.
+const missingCases = !casesFile ? 'PENSCRIPT_PROTOCOL_CASES is not set: run the emulator tests through CTest'
+  : !existsSync(casesFile) ? `${casesFile} does not exist` : '';
+test('the shared protocol cases are there', () => assert.equal(missingCases, ''));
+
+describe('shared protocol cases', () => {
+  if (missingCases) return;
   const doc = JSON.parse(readFileSync(casesFile, 'utf8'));
 
   test('the runner catches a wrong expectation', () => {
