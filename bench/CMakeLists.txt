@@ -50,8 +50,8 @@ if(BUILD_TESTING)
     penscript_test(bench_tests SOURCES tests/backlash_test.cpp tests/vm_run_test.cpp
                    LIBS penscript_bench_lib)
     # The headline targets of `penscript bench speed` on the whole A5 page (docs/benchmarks.md):
-    # three simulated runs of the page, about 60 s of CPU in the ASan build (mostly the VM and the
-    # firmware core stepping at -O0), so label bench and a timeout for a loaded machine.
+    # three simulated runs of the page, 12 s of CPU in the ASan build with the VM's and the
+    # firmware's step loop at -O2 (60 s at -O0); label bench, and a timeout for a loaded machine.
     penscript_test(bench_speed_targets SOURCES tests/speed_targets_test.cpp
                    LIBS penscript_bench_lib LABELS bench TIMEOUT 600)
     if(TARGET penscript_plot)

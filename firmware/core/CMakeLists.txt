@@ -3,6 +3,14 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
 
 add_library(penscript_firmware_core STATIC ${PENSCRIPT_FIRMWARE_CORE_SOURCES})
+# The virtual machine runs this core through every step of a job: in the Debug (test) build its
+# step loop is still compiled -O2 (sanitizers stay on; src/vm/CMakeLists.txt says why).
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set_source_files_properties(${PENSCRIPT_FIRMWARE_CORE_DIR}/firmware.cpp
+                              ${PENSCRIPT_FIRMWARE_CORE_DIR}/stepper.cpp
+                              ${PENSCRIPT_FIRMWARE_CORE_DIR}/planner.cpp
+                              PROPERTIES COMPILE_OPTIONS "-O2")
+endif()
 target_include_directories(penscript_firmware_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(penscript_firmware_core PRIVATE penscript_warnings)
 

@@ -6,6 +6,15 @@ target_include_directories(penscript_vm_mechanism PUBLIC ${PROJECT_SOURCE_DIR}/s
 target_link_libraries(penscript_vm_mechanism PUBLIC penscript_ink penscript_machine
                                              PRIVATE penscript_warnings)
 
+# The simulation steps the mechanism through every half-step of a job: in the Debug (test) build
+# these files are still compiled -O2 (sanitizers stay on), as src/synth/rnn/sampler.cpp is, so a
+# test can run a whole page (bench_speed_targets) in seconds rather than a minute.
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set_source_files_properties(coil_decoder.cpp axis_sim.cpp trace_recorder.cpp mechanism.cpp
+                              sim_hal.cpp virtual_machine.cpp junction_meter.cpp
+                              PROPERTIES COMPILE_OPTIONS "-O2")
+endif()
+
 if(TARGET penscript_firmware_core)
   add_library(penscript_vm sim_hal.cpp virtual_machine.cpp in_process_transport.cpp pty_server.cpp
                            trace_files.cpp junction_meter.cpp)
