@@ -7,22 +7,32 @@ if(PENSCRIPT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# penscript_test(NAME sources... LIBS libs...) — one GoogleTest binary, registered with CTest.
+# penscript_test(NAME SOURCES sources... LIBS libs... [LABELS labels] [TIMEOUT s]) — one
+# GoogleTest binary, registered with CTest (label unit unless told).
 include(GoogleTest)
 function(penscript_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
-  # While several people work in one tree a test file may not exist yet: skip that test with a
-  # warning, except in CI, where a missing file is a real error.
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
+  set(timeout)
+  if(T_TIMEOUT)
+    set(timeout TIMEOUT ${T_TIMEOUT})
+  endif()
+  # A test whose source is missing is an error, named here: dropping it would let every other test
+  # pass without it.
   foreach(src IN LISTS T_SOURCES)
     if(NOT IS_ABSOLUTE ${src})
       set(src ${CMAKE_CURRENT_SOURCE_DIR}/${src})
     endif()
-    if(NOT EXISTS ${src} AND NOT DEFINED ENV{CI})
-      message(WARNING "${name}: ${src} does not exist yet; test skipped")
-      return()
+    if(NOT EXISTS ${src})
+      message(FATAL_ERROR "${name}: ${src} does not exist")
     endif()
   endforeach()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock penscript_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  # GoogleTest's discovered tests report a GTEST_SKIP() as skipped; a test that looks for a tool
+  # reads PENSCRIPT_REQUIRE_TEST_TOOLS (cmake/test_tools.cmake) to fail instead.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "${T_LABELS}" ${timeout} ENVIRONMENT "${PENSCRIPT_TEST_TOOLS_ENV}")
 endfunction()

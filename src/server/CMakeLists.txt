@@ -27,6 +27,10 @@ if(BUILD_TESTING)
                    tests/request_policy_test.cpp LIBS penscript_server)
     penscript_test(server_drawing_tests SOURCES tests/drawing_api_test.cpp LIBS penscript_server)
     penscript_test(server_styles_api_tests SOURCES tests/styles_api_test.cpp LIBS penscript_server)
+    # Whether the server must offer the network: a build with it that does not is a failure.
+    if(TARGET penscript_rnn)
+      target_compile_definitions(server_styles_api_tests PRIVATE PENSCRIPT_TEST_HAS_RNN=1)
+    endif()
   endif()
   # Post-training from the Styles page on a tiny network. Not penscript_test(): libtorch's
   # process-lifetime allocations look like leaks to LeakSanitizer (src/synth/rnn/CMakeLists.txt),
@@ -44,15 +48,31 @@ if(BUILD_TESTING)
 endif()
 
 # The browser tests: headless Debian Chromium (playwright-core) drives `penscript serve` on the VM.
-# Each skips itself when chromium is missing.
+# Without Chromium each skips itself, reported by CTest as skipped, or fails where every test tool
+# is required (cmake/test_tools.cmake); without node the test stands in for itself the same way.
 find_program(PENSCRIPT_NODE node)
+function(penscript_node_test name file timeout)
+  if(NOT BUILD_TESTING)
+    return()
+  endif()
+  if(NOT EXISTS ${PROJECT_SOURCE_DIR}/tests/browser/${file})
+    message(FATAL_ERROR "${name}: tests/browser/${file} does not exist")
+  endif()
+  if(NOT PENSCRIPT_NODE)
+    penscript_tool_missing_test(NAME ${name} TOOL node HINT "scripts/setup.sh installs nodejs")
+    return()
+  endif()
+  add_test(NAME ${name}
+           COMMAND ${PENSCRIPT_NODE} --test --test-reporter=tap
+                   ${PROJECT_SOURCE_DIR}/tests/browser/${file}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout}
+    SKIP_REGULAR_EXPRESSION "${PENSCRIPT_NODE_SKIP_REGEX}"
+    ENVIRONMENT "PENSCRIPT_BIN=${PROJECT_BINARY_DIR}/penscript;PENSCRIPT_SOURCE_DIR=${PROJECT_SOURCE_DIR};${PENSCRIPT_TEST_TOOLS_ENV}")
+endfunction()
 function(penscript_browser_test name file timeout)
-  if(BUILD_TESTING AND PENSCRIPT_NODE AND TARGET penscript_server
-     AND EXISTS ${PROJECT_SOURCE_DIR}/tests/browser/${file})
-    add_test(NAME ${name} COMMAND ${PENSCRIPT_NODE} --test ${PROJECT_SOURCE_DIR}/tests/browser/${file}
-             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} ENVIRONMENT
-                         "PENSCRIPT_BIN=${PROJECT_BINARY_DIR}/penscript;PENSCRIPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(TARGET penscript_server)
+    penscript_node_test(${name} ${file} ${timeout})
   endif()
 endfunction()
 penscript_browser_test(browser_ui ui.test.mjs 300)
@@ -60,10 +80,7 @@ penscript_browser_test(browser_drawings drawings.test.mjs 300)
 
 # The Styles page: its prompt lines cover every character (node only), capture in the browser, and
 # post-training from it (needs the network).
-if(BUILD_TESTING AND PENSCRIPT_NODE)
-  add_test(NAME web_prompts COMMAND ${PENSCRIPT_NODE} --test
-                                    ${PROJECT_SOURCE_DIR}/tests/browser/prompts.test.mjs)
-endif()
+penscript_node_test(web_prompts prompts.test.mjs 60)
 penscript_browser_test(browser_capture capture.test.mjs 300)
 if(TARGET penscript_rnn)
   penscript_browser_test(browser_adapt adapt.test.mjs 600)
