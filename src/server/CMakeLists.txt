@@ -29,10 +29,10 @@ if(BUILD_TESTING)
   # Post-training from the Styles page on a tiny network. Not penscript_test(): libtorch's
   # process-lifetime allocations look like leaks to LeakSanitizer (src/synth/rnn/CMakeLists.txt),
   # so leak checks are off for this binary, and it needs the source folder for its data folder.
-  if(TARGET penscript_server AND TARGET penscript_rnn)
+  if(TARGET penscript_server AND TARGET penscript_rnn_torch)
     add_executable(server_adapt_api_tests tests/adapt_api_test.cpp
                                           ${PROJECT_SOURCE_DIR}/src/synth/rnn/tests/asan_options.cpp)
-    target_link_libraries(server_adapt_api_tests PRIVATE penscript_server penscript_rnn
+    target_link_libraries(server_adapt_api_tests PRIVATE penscript_server penscript_rnn_torch
                                                          GTest::gtest_main penscript_warnings)
     target_compile_definitions(server_adapt_api_tests
                                PRIVATE PENSCRIPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

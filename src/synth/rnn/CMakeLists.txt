@@ -1,16 +1,20 @@
-# The handwriting network (Graves 2013): libtorch for training (trainer.cpp is the only file that
-# includes it), Eigen for sampling.
+# The handwriting network (Graves 2013): Eigen samples it (penscript_rnn, in every penscript
+# command), libtorch trains it (penscript_rnn_torch: trainer.cpp, the only file that includes
+# torch, and adapt.cpp), so that what only samples need not link libtorch.
 find_package(Torch REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(penscript_rnn model_file.cpp layout.cpp dataset.cpp corpus_lines.cpp sampler.cpp
-                         rehearsal.cpp
-                         line_ink.cpp style.cpp style_file.cpp adapt.cpp rnn_engine.cpp
-                         trainer.cpp)
+                         rehearsal.cpp line_ink.cpp style.cpp style_file.cpp style_sample.cpp
+                         adapt_options.cpp rnn_engine.cpp)
 target_include_directories(penscript_rnn PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(penscript_rnn PUBLIC penscript_ink penscript_corpus penscript_machine
                                            nlohmann_json::nlohmann_json
-                                    PRIVATE ${TORCH_LIBRARIES} Eigen3::Eigen penscript_warnings)
+                                    PRIVATE Eigen3::Eigen penscript_warnings)
+
+add_library(penscript_rnn_torch trainer.cpp adapt.cpp)
+target_link_libraries(penscript_rnn_torch PUBLIC penscript_rnn
+                                          PRIVATE ${TORCH_LIBRARIES} penscript_warnings)
 # The sampler is Eigen arithmetic, some 20x slower unoptimised: in the Debug (test) build it is
 # still compiled with -O2 (sanitizers stay on), so tests and the web UI's Write can use the
 # network as the default engine without minutes per page.
@@ -28,7 +32,7 @@ if(BUILD_TESTING)
     # they are not ours, so leak checks are off for this binary (also in tests/asan_options.cpp,
     # which covers gtest's discovery run at build time).
     add_executable(rnn_tests ${RNN_TEST_SOURCES} tests/asan_options.cpp)
-    target_link_libraries(rnn_tests PRIVATE penscript_rnn GTest::gtest_main GTest::gmock
+    target_link_libraries(rnn_tests PRIVATE penscript_rnn_torch GTest::gtest_main GTest::gmock
                                             penscript_warnings)
     gtest_discover_tests(rnn_tests DISCOVERY_TIMEOUT 60
                          PROPERTIES LABELS unit ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
@@ -45,4 +49,4 @@ endif()
 add_executable(rnn_trainer EXCLUDE_FROM_ALL ${RNN_TRAINER_SOURCES})
 target_compile_definitions(rnn_trainer PRIVATE PENSCRIPT_VERSION="${PROJECT_VERSION}")
 target_include_directories(rnn_trainer PRIVATE ${PROJECT_SOURCE_DIR}/apps/penscript)
-target_link_libraries(rnn_trainer PRIVATE penscript_rnn CLI11::CLI11 Threads::Threads)
+target_link_libraries(rnn_trainer PRIVATE penscript_rnn_torch CLI11::CLI11 Threads::Threads)

@@ -1,18 +1,16 @@
 // Post-training on a writer's lines (adapt.h). The torch work is FineTuner (trainer.cpp); this file
 // turns samples into training lines, splits off the held-out ones, jitters, stops early and writes
-// the style file.
+// the style file. Part of penscript_rnn_torch: the checks on the lines are in style_sample.cpp and
+// the options in adapt_options.cpp, which need no libtorch.
 #include "synth/rnn/adapt.h"
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <limits>
 #include <random>
 #include <set>
 
-#include "synth/corpus/corpus.h"
 #include "synth/rnn/dataset.h"
 #include "synth/rnn/rehearsal.h"
 #include "synth/rnn/rnn_engine.h"
@@ -26,71 +24,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using Points = std::vector<std::array<float, 3>>;
 
-// The limits of one sample (the network trains on lines up to 40-80 characters and 700-800 points).
-constexpr size_t kMaxChars = 80;
-constexpr size_t kMaxPoints = 1200;
-// Fewer prepared points than this per written character cannot be the text (a dot, a dash);
-// more than the sampler's runaway limit (40 per character) is not one line of it either.
-constexpr double kMinPointsPerChar = 1.0;
-constexpr double kMaxPointsPerChar = 40.0;
 // Rehearsal lines that never train, for measuring what post-training does to other hands.
 constexpr size_t kRehearsalGuard = 4;
 
-// The sample in x-heights, baseline at y = 0, starting at x = 0: [x, y, eos].
-Points normalised_points(const StyleSample& sample) {
-  ink::Ink ink = sample.ink;
-  if (sample.x_height > 0) {
-    const ink::Box box = ink::bounds(ink);
-    ink::translate(ink, -box.min_x, 0);
-    ink::scale(ink, 1.0 / sample.x_height);
-  } else {
-    corpus::normalize_line(ink, 1.0);
-  }
-  return corpus::record_from_ink(ink).points;
-}
-
-size_t written_chars(const std::string& text) {
-  return size_t(std::count_if(text.begin(), text.end(), [](char c) { return c != ' '; }));
-}
-
 std::string name_of(const StyleSample& s, size_t index) {
   return s.label.empty() ? "sample " + std::to_string(index + 1) : s.label;
-}
-
-void check_sample_at(const StyleSample& sample, const ModelInfo& info, double spacing,
-                     const std::string& name) {
-  auto fail = [&](const std::string& what) { throw SampleError(name + ": " + what); };
-  if (sample.text.find_first_not_of(' ') == std::string::npos)
-    fail("no text: a sample must say what it reads (its \"text\")");
-  if (sample.text.size() > kMaxChars)
-    fail("the text is longer than " + std::to_string(kMaxChars) +
-         " characters: one line per sample");
-  const std::string unknown = unknown_characters(info.alphabet, sample.text);
-  if (!unknown.empty()) fail("characters the network does not know: " + unknown);
-  size_t raw = 0;
-  for (const ink::Stroke& s : sample.ink.strokes)
-    for (const ink::Point& p : s) {
-      if (!std::isfinite(p.x) || !std::isfinite(p.y)) fail("a point is not a finite number");
-      ++raw;
-    }
-  if (raw < 2) fail("the ink is empty");
-  const ink::Box box = ink::bounds(sample.ink);
-  if (!(box.width() > 0) || !(box.height() > 0)) fail("the ink has no width or no height");
-  if (!(sample.x_height >= 0) || !std::isfinite(sample.x_height)) fail("a bad x-height");
-  PrepareOptions prep;
-  prep.x_height_mm = 1;
-  prep.spacing = spacing;
-  const Line line = prepare_line(sample.text, normalised_points(sample), prep);
-  for (const auto& o : line.offsets)
-    if (!std::isfinite(o[0]) || !std::isfinite(o[1])) fail("the ink cannot be normalised");
-  const double chars = double(written_chars(sample.text));
-  const double points = double(line.offsets.size());
-  if (points < kMinPointsPerChar * chars)
-    fail("too little ink for its text (" + std::to_string(line.offsets.size()) + " points for " +
-         std::to_string(written_chars(sample.text)) + " characters): is it the right text?");
-  if (points > kMaxPointsPerChar * chars + 20 || line.offsets.size() > kMaxPoints)
-    fail("too much ink for its text (" + std::to_string(line.offsets.size()) + " points for " +
-         std::to_string(written_chars(sample.text)) + " characters): one line, and the right text");
 }
 
 // Light augmentation, drawn anew each step: a slant (shear) of up to ±4°, horizontal and vertical
@@ -141,53 +79,6 @@ size_t priming_choice(const std::vector<StyleSample>& samples, const std::vector
 
 }  // namespace
 
-Trainable parse_trainable(const std::string& name) {
-  if (name == "output") return Trainable::output;
-  if (name == "top") return Trainable::top;
-  if (name == "all") return Trainable::all;
-  throw std::invalid_argument("unknown part to train '" + name + "': output, top or all");
-}
-
-std::string trainable_name(Trainable t) {
-  switch (t) {
-    case Trainable::output:
-      return "output";
-    case Trainable::top:
-      return "top";
-    case Trainable::all:
-      return "all";
-  }
-  return "?";
-}
-
-void check_style_name(const std::string& name) {
-  const bool ok =
-      !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
-      });
-  if (!ok || name == "none" || name == "default")
-    throw std::invalid_argument(
-        "a style name is 1-64 letters, digits, '-' or '_' (not 'none' or "
-        "'default'): '" +
-        name + "'");
-}
-
-std::string style_file_path(const std::string& name) {
-  check_style_name(name);
-  return styles_dir() + "/" + name + ".psstyle";
-}
-
-Line sample_line(const StyleSample& sample, double spacing) {
-  PrepareOptions prep;
-  prep.x_height_mm = 1;
-  prep.spacing = spacing;
-  return prepare_line(sample.text, normalised_points(sample), prep);
-}
-
-void check_sample(const StyleSample& sample, const ModelInfo& info) {
-  check_sample_at(sample, info, PrepareOptions{}.spacing, name_of(sample, 0));
-}
-
 AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSample>& samples,
                         const std::function<void(const AdaptProgress&)>& progress,
                         const std::atomic<bool>* cancel) {
@@ -215,7 +106,7 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
   check_parameters(base, info, model_path);
   const double spacing = model_spacing(base);
   for (size_t i = 0; i < samples.size(); ++i)
-    check_sample_at(samples[i], info, spacing, name_of(samples[i], i));
+    check_sample(samples[i], info, spacing, name_of(samples[i], i));
 
   // The split: held-out lines chosen by the seed, never trained on.
   std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + 7);
@@ -232,7 +123,7 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
   prep.spacing = spacing;
   std::vector<Points> points(samples.size());
   std::vector<Example> train_clean, held_clean;
-  for (size_t i = 0; i < samples.size(); ++i) points[i] = normalised_points(samples[i]);
+  for (size_t i = 0; i < samples.size(); ++i) points[i] = sample_points(samples[i]);
   for (size_t i : train)
     train_clean.push_back(encode(prepare_line(samples[i].text, points[i], prep), info));
   for (size_t i : held)
@@ -254,7 +145,7 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
     }
     for (const StyleSample& s : lines) {
       if (!unknown_characters(info.alphabet, s.text).empty()) continue;
-      const Line line = prepare_line(s.text, normalised_points(s), prep);
+      const Line line = prepare_line(s.text, sample_points(s), prep);
       if (!usable(line, prep)) continue;
       (rehearsal_guard.size() < kRehearsalGuard ? rehearsal_guard : rehearsal_pool)
           .push_back(encode(line, info));

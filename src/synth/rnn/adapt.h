@@ -2,7 +2,8 @@
 // of their lines, on the CPU, in minutes. The result is a style file that the rnn engine loads
 // with `--style NAME`: the adapted parameters (only the part of the network that was trained),
 // one of the person's lines for priming, and the fingerprint of the base network it was adapted
-// from (a style of another base network is refused). libtorch stays behind this header.
+// from (a style of another base network is refused). libtorch stays behind this header:
+// adapt_style() is in penscript_rnn_torch; the types and parse_trainable() are in penscript_rnn.
 //
 // What keeps a dozen lines from destroying what the network learnt on 12 000 (docs/training.md):
 // only the upper part of the network trains by default (the last LSTM layer and the mixture
@@ -21,28 +22,10 @@
 #include <string>
 #include <vector>
 
-#include "ink/ink.h"
-#include "synth/rnn/dataset.h"
-#include "synth/rnn/layout.h"
+#include "synth/rnn/style.h"  // style_file_path(), check_style_name()
+#include "synth/rnn/style_sample.h"
 
 namespace synth::rnn {
-
-// One line of the person's handwriting: ink in any unit (it is normalised to its own x-height),
-// x right, y down, strokes in writing order; `text` is what it says (ink.text is ignored).
-struct StyleSample {
-  std::string text;
-  ink::Ink ink;
-  std::string label;  // names the sample in error messages (a file name, a database id)
-  // The ink's x-height in its own units when known, its baseline then at y = 0 (corpus lines:
-  // 2.5 mm); 0: both estimated from the ink (corpus::normalize_line).
-  double x_height = 0;
-};
-
-// A sample that cannot train: no text, empty ink, too few points for its text, characters the
-// network does not know, too long. The message names the sample and says what is wrong.
-struct SampleError : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
-};
 
 // Which parameters post-training changes (docs/training.md compares them).
 enum class Trainable {
@@ -104,12 +87,6 @@ struct AdaptResult {
   double seconds = 0;
 };
 
-// Checks one sample against the network's alphabet; throws SampleError.
-void check_sample(const StyleSample& sample, const ModelInfo& info);
-
-// The sample as the network reads it: x-heights, resampled `spacing` apart (model_spacing()).
-Line sample_line(const StyleSample& sample, double spacing);
-
 // Post-trains the base network on `samples` and writes the style file (atomically: a killed or
 // cancelled run never leaves half a file). `progress` (may be empty) is called after every step.
 // When `cancel` becomes true the run stops at the next step and saves the best parameters so far
@@ -119,12 +96,5 @@ Line sample_line(const StyleSample& sample, double spacing);
 AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSample>& samples,
                         const std::function<void(const AdaptProgress&)>& progress = {},
                         const std::atomic<bool>* cancel = nullptr);
-
-// Where a style lives: styles_dir()/<name>.psstyle (data_dir()/models/styles). `--style NAME`
-// finds it there; `penscript write/synth --engine rnn --style NAME` then writes with the adapted
-// network, primed with the style's line.
-std::string style_file_path(const std::string& name);
-// Throws std::invalid_argument unless `name` is 1-64 letters, digits, '-' or '_'.
-void check_style_name(const std::string& name);
 
 }  // namespace synth::rnn

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "synth/rnn/adapt.h"
+#include "synth/rnn/style_sample.h"
 
 namespace synth::rnn {
 

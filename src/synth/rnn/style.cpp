@@ -1,6 +1,7 @@
 #include "synth/rnn/style.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <stdexcept>
 
@@ -37,6 +38,23 @@ std::string find_style_file(const std::string& style) {
 std::string default_style_path() {
   const std::string path = styles_dir() + "/default.json";
   return fs::exists(path) ? path : "";
+}
+
+void check_style_name(const std::string& name) {
+  const bool ok =
+      !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+      });
+  if (!ok || name == "none" || name == "default")
+    throw std::invalid_argument(
+        "a style name is 1-64 letters, digits, '-' or '_' (not 'none' or "
+        "'default'): '" +
+        name + "'");
+}
+
+std::string style_file_path(const std::string& name) {
+  check_style_name(name);
+  return styles_dir() + "/" + name + ".psstyle";
 }
 
 Priming priming_from_ink(const ink::Ink& source, const ModelInfo& info, double spacing) {

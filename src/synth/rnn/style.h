@@ -21,6 +21,14 @@ std::string find_style_file(const std::string& style);
 // data_dir()/models/styles/default.json when it exists, else "".
 std::string default_style_path();
 
+// Where a post-trained style lives: styles_dir()/<name>.psstyle (data_dir()/models/styles).
+// `--style NAME` finds it there; `penscript write/synth --engine rnn --style NAME` then writes with
+// the adapted network, primed with the style's line.
+std::string style_file_path(const std::string& name);
+// Throws std::invalid_argument unless `name` is 1-64 letters, digits, '-' or '_' (and neither
+// "none" nor "default").
+void check_style_name(const std::string& name);
+
 // `style`: "" for the default style (no priming if none is shipped), "none" for no priming, a
 // path to an ink JSON file with its "text", or the name of a shipped style. Throws
 // std::invalid_argument (unknown style, a style whose text the network cannot read) or

@@ -1,0 +1,28 @@
+// The names of what post-training changes (adapt.h). Here, not in adapt.cpp, because the web server
+// and `penscript adapt` read them without libtorch in the process.
+#include <stdexcept>
+
+#include "synth/rnn/adapt.h"
+
+namespace synth::rnn {
+
+Trainable parse_trainable(const std::string& name) {
+  if (name == "output") return Trainable::output;
+  if (name == "top") return Trainable::top;
+  if (name == "all") return Trainable::all;
+  throw std::invalid_argument("unknown part to train '" + name + "': output, top or all");
+}
+
+std::string trainable_name(Trainable t) {
+  switch (t) {
+    case Trainable::output:
+      return "output";
+    case Trainable::top:
+      return "top";
+    case Trainable::all:
+      return "all";
+  }
+  return "?";
+}
+
+}  // namespace synth::rnn

@@ -1,0 +1,45 @@
+// A line of a writer's handwriting for post-training (adapt.h), and the checks that say before any
+// training whether the network can learn from it. No libtorch here: the web server checks the
+// lines it will post-train on with these, in the process that has no network training in it.
+#pragma once
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ink/ink.h"
+#include "synth/rnn/dataset.h"
+#include "synth/rnn/layout.h"
+
+namespace synth::rnn {
+
+// One line of the person's handwriting: ink in any unit (it is normalised to its own x-height),
+// x right, y down, strokes in writing order; `text` is what it says (ink.text is ignored).
+struct StyleSample {
+  std::string text;
+  ink::Ink ink;
+  std::string label;  // names the sample in error messages (a file name, a database id)
+  // The ink's x-height in its own units when known, its baseline then at y = 0 (corpus lines:
+  // 2.5 mm); 0: both estimated from the ink (corpus::normalize_line).
+  double x_height = 0;
+};
+
+// A sample that cannot train: no text, empty ink, too few points for its text, characters the
+// network does not know, too long. The message names the sample and says what is wrong.
+struct SampleError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+// Checks one sample against the network's alphabet; throws SampleError.
+void check_sample(const StyleSample& sample, const ModelInfo& info);
+// The same at the network's resampling `spacing`, the message starting with `name`.
+void check_sample(const StyleSample& sample, const ModelInfo& info, double spacing,
+                  const std::string& name);
+
+// The sample's points in x-heights, baseline at y = 0, starting at x = 0: [x, y, eos].
+std::vector<std::array<float, 3>> sample_points(const StyleSample& sample);
+
+// The sample as the network reads it: x-heights, resampled `spacing` apart (model_spacing()).
+Line sample_line(const StyleSample& sample, double spacing);
+
+}  // namespace synth::rnn
