@@ -15,3 +15,22 @@ foreach(lib penscript_ink penscript_text penscript_synth penscript_font penscrip
 endforeach()
 # Put the binary at the top of the build folder, where the README's commands look for it.
 set_target_properties(penscript PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# penscript-torch: the commands that need libtorch (train, adapt), beside penscript, which execs
+# it (cmd_torch.cpp, src/synth/rnn/torch_helper.h). Its main() is penscript's.
+if(TARGET penscript_rnn_torch)
+  file(GLOB PENSCRIPT_TORCH_COMMAND_SOURCES CONFIGURE_DEPENDS
+       ${CMAKE_CURRENT_SOURCE_DIR}/torch/cmd_*.cpp)
+  add_executable(penscript-torch main.cpp ${PENSCRIPT_TORCH_COMMAND_SOURCES})
+  target_compile_definitions(penscript-torch PRIVATE PENSCRIPT_VERSION="${PROJECT_VERSION}")
+  target_include_directories(penscript-torch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                     ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+  target_link_libraries(penscript-torch PRIVATE CLI11::CLI11 penscript_rnn_torch penscript_warnings
+                                                Threads::Threads)
+  if(TARGET penscript_server_base)  # `penscript adapt --db`: the web UI's stored lines
+    target_link_libraries(penscript-torch PRIVATE penscript_server_base)
+  endif()
+  set_target_properties(penscript-torch PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  # Building penscript builds what `penscript train` runs.
+  add_dependencies(penscript penscript-torch)
+endif()

@@ -21,4 +21,21 @@ struct CommandRegistration {
   explicit CommandRegistration(Command c) { commands().push_back(std::move(c)); }
 };
 
+// A command whose code is in another program (cmd_torch.cpp: train and adapt, in the
+// penscript-torch helper). main() hands it the whole command line before parsing anything, so its
+// options and --help are the other program's; here it is only listed in `penscript --help`.
+struct ForwardedCommand {
+  std::string name;
+  std::string description;
+  std::function<int(int argc, char** argv)> run;  // argv[1] is `name`
+};
+
+std::vector<ForwardedCommand>& forwarded_commands();
+
+struct ForwardedRegistration {
+  explicit ForwardedRegistration(ForwardedCommand c) {
+    forwarded_commands().push_back(std::move(c));
+  }
+};
+
 }  // namespace app

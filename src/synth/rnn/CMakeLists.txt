@@ -1,16 +1,21 @@
 # The handwriting network (Graves 2013): Eigen samples it (penscript_rnn, in every penscript
 # command), libtorch trains it (penscript_rnn_torch: trainer.cpp, the only file that includes
-# torch, and adapt.cpp), so that what only samples need not link libtorch.
+# torch, and adapt.cpp). Only the penscript-torch helper (apps/penscript/torch), the tests and the
+# benchmarks that train link libtorch, so that `penscript --help` does not load its 289 libraries.
 find_package(Torch REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(penscript_rnn model_file.cpp layout.cpp dataset.cpp corpus_lines.cpp sampler.cpp
                          rehearsal.cpp line_ink.cpp style.cpp style_file.cpp style_sample.cpp
-                         adapt_options.cpp rnn_engine.cpp)
+                         adapt_options.cpp torch_helper.cpp rnn_engine.cpp)
 target_include_directories(penscript_rnn PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(penscript_rnn PUBLIC penscript_ink penscript_corpus penscript_machine
                                            nlohmann_json::nlohmann_json
                                     PRIVATE Eigen3::Eigen penscript_warnings)
+# Where penscript-torch is when it is neither named by PENSCRIPT_TORCH_HELPER nor beside the
+# running executable (a test binary in a subfolder of the build): torch_helper.h.
+target_compile_definitions(penscript_rnn
+                           PRIVATE PENSCRIPT_TORCH_HELPER_BUILT="${PROJECT_BINARY_DIR}/penscript-torch")
 
 add_library(penscript_rnn_torch trainer.cpp adapt.cpp)
 target_link_libraries(penscript_rnn_torch PUBLIC penscript_rnn
@@ -21,7 +26,8 @@ target_link_libraries(penscript_rnn_torch PUBLIC penscript_rnn
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   set_source_files_properties(sampler.cpp PROPERTIES COMPILE_OPTIONS "-O2")
 endif()
-# cmd_train.cpp is compiled only when the network (and so this definition) is in the build.
+# Code that uses the network (the server's Adapt button, cmd_torch.cpp) is compiled only when it is
+# in the build, and with it the penscript-torch helper.
 target_compile_definitions(penscript_rnn PUBLIC PENSCRIPT_RNN_HAVE_CORPUS)
 
 if(BUILD_TESTING)
@@ -38,15 +44,3 @@ if(BUILD_TESTING)
                          PROPERTIES LABELS unit ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   endif()
 endif()
-
-# A penscript with only the commands training needs (corpus, train), for long background runs in
-# an optimised build while the rest of the tree is mid-change. Not built by default.
-set(RNN_TRAINER_SOURCES ${PROJECT_SOURCE_DIR}/apps/penscript/main.cpp
-                        ${PROJECT_SOURCE_DIR}/apps/penscript/cmd_train.cpp)
-if(EXISTS ${PROJECT_SOURCE_DIR}/apps/penscript/cmd_corpus.cpp)
-  list(APPEND RNN_TRAINER_SOURCES ${PROJECT_SOURCE_DIR}/apps/penscript/cmd_corpus.cpp)
-endif()
-add_executable(rnn_trainer EXCLUDE_FROM_ALL ${RNN_TRAINER_SOURCES})
-target_compile_definitions(rnn_trainer PRIVATE PENSCRIPT_VERSION="${PROJECT_VERSION}")
-target_include_directories(rnn_trainer PRIVATE ${PROJECT_SOURCE_DIR}/apps/penscript)
-target_link_libraries(rnn_trainer PRIVATE penscript_rnn_torch CLI11::CLI11 Threads::Threads)

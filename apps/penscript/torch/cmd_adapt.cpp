@@ -2,8 +2,8 @@
 // handwriting network on a writer's lines and writes the style file (docs/training.md) that
 // `penscript write/synth --engine rnn --style NAME` then uses. Ctrl-C stops at the next step and
 // keeps the best so far (or nothing, if nothing beat the pretrained network); the file is written
-// whole or not at all.
-#ifdef PENSCRIPT_RNN_HAVE_CORPUS
+// whole or not at all. In the penscript-torch helper, which `penscript adapt` execs
+// (apps/penscript/cmd_torch.cpp).
 #include <algorithm>
 #include <atomic>
 #include <csignal>
@@ -15,6 +15,7 @@
 #include "command.h"
 #include "ink/ink_json.h"
 #include "synth/rnn/adapt.h"
+#include "torch_commands.h"
 #if __has_include("server/store.h")
 #include "server/store.h"
 #define PENSCRIPT_ADAPT_HAS_STORE 1
@@ -141,8 +142,7 @@ int run_adapt(AdaptArgs& a) {
 }
 
 app::CommandRegistration adapt_command{
-    {"adapt", "post-train the handwriting network on a writer's lines (a style for --style)",
-     [](CLI::App& sub) -> std::function<int()> {
+    {"adapt", app::kAdaptDescription, [](CLI::App& sub) -> std::function<int()> {
        auto a = std::make_shared<AdaptArgs>();
        auto& o = a->options;
        sub.add_option("--style", o.style, "the style's name (models/styles/NAME.psstyle)")
@@ -184,5 +184,3 @@ app::CommandRegistration adapt_command{
      }}};
 
 }  // namespace
-
-#endif  // PENSCRIPT_RNN_HAVE_CORPUS

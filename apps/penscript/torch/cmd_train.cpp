@@ -1,12 +1,12 @@
-// penscript train: trains the handwriting network on a corpus (docs/training.md). Present when the
-// build has the network and the corpus reader (PENSCRIPT_RNN_HAVE_CORPUS comes with penscript_rnn).
-#ifdef PENSCRIPT_RNN_HAVE_CORPUS
+// penscript train: trains the handwriting network on a corpus (docs/training.md). In the
+// penscript-torch helper, which `penscript train` execs (apps/penscript/cmd_torch.cpp).
 #include <cstdlib>
 #include <iostream>
 
 #include "command.h"
 #include "synth/rnn/corpus_lines.h"
 #include "synth/rnn/trainer.h"
+#include "torch_commands.h"
 
 namespace {
 
@@ -18,8 +18,7 @@ struct TrainArgs {
 };
 
 app::CommandRegistration train_command{
-    {"train", "train the handwriting network on a corpus (checkpoints every few minutes; --resume)",
-     [](CLI::App& sub) -> std::function<int()> {
+    {"train", app::kTrainDescription, [](CLI::App& sub) -> std::function<int()> {
        auto args = std::make_shared<TrainArgs>();
        auto& o = args->options;
        sub.add_option("--corpus", args->corpus, "corpus folder (train.jsonl, valid.jsonl)")
@@ -75,5 +74,3 @@ app::CommandRegistration train_command{
      }}};
 
 }  // namespace
-
-#endif  // PENSCRIPT_RNN_HAVE_CORPUS
