@@ -6,7 +6,7 @@ target_compile_definitions(penscript PRIVATE PENSCRIPT_VERSION="${PROJECT_VERSIO
 target_include_directories(penscript PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src
                                               ${PROJECT_SOURCE_DIR})
 target_link_libraries(penscript PRIVATE CLI11::CLI11 penscript_warnings Threads::Threads)
-foreach(lib penscript_ink penscript_text penscript_synth penscript_font penscript_corpus penscript_rnn penscript_rnn_torch penscript_machine penscript_journal
+foreach(lib penscript_ink penscript_text penscript_synth penscript_font penscript_corpus penscript_rnn penscript_machine penscript_journal
             penscript_link penscript_vm penscript_plot penscript_server penscript_firmware_core
             penscript_bench_lib)
   if(TARGET ${lib})
@@ -16,8 +16,10 @@ endforeach()
 # Put the binary at the top of the build folder, where the README's commands look for it.
 set_target_properties(penscript PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
-# penscript-torch: the commands that need libtorch (train, adapt), beside penscript, which execs
-# it (cmd_torch.cpp, src/synth/rnn/torch_helper.h). Its main() is penscript's.
+# penscript-torch: the commands that need libtorch (train, adapt, and adapt-job for the web
+# server's Adapt button), beside penscript, which execs or runs it (cmd_torch.cpp,
+# src/synth/rnn/torch_helper.h). penscript itself never links libtorch: it starts in milliseconds
+# (`penscript bench startup`, docs/benchmarks.md). Its main() is penscript's.
 if(TARGET penscript_rnn_torch)
   file(GLOB PENSCRIPT_TORCH_COMMAND_SOURCES CONFIGURE_DEPENDS
        ${CMAKE_CURRENT_SOURCE_DIR}/torch/cmd_*.cpp)

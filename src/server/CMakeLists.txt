@@ -28,12 +28,15 @@ if(BUILD_TESTING)
   endif()
   # Post-training from the Styles page on a tiny network. Not penscript_test(): libtorch's
   # process-lifetime allocations look like leaks to LeakSanitizer (src/synth/rnn/CMakeLists.txt),
-  # so leak checks are off for this binary, and it needs the source folder for its data folder.
+  # so leak checks are off for this binary (and the penscript-torch it starts, which inherits the
+  # environment), and it needs the source folder for its data folder. It links libtorch only to
+  # write its tiny network; the server runs the training in penscript-torch, as `penscript serve`.
   if(TARGET penscript_server AND TARGET penscript_rnn_torch)
     add_executable(server_adapt_api_tests tests/adapt_api_test.cpp
                                           ${PROJECT_SOURCE_DIR}/src/synth/rnn/tests/asan_options.cpp)
     target_link_libraries(server_adapt_api_tests PRIVATE penscript_server penscript_rnn_torch
                                                          GTest::gtest_main penscript_warnings)
+    add_dependencies(server_adapt_api_tests penscript-torch)
     target_compile_definitions(server_adapt_api_tests
                                PRIVATE PENSCRIPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     gtest_discover_tests(server_adapt_api_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit

@@ -18,10 +18,13 @@
 #include "ink/ink_json.h"
 #include "store.h"
 // The network, and with it post-training, is in the build only with libtorch (PENSCRIPT_TORCH);
-// without it the routes answer that this server cannot post-train.
+// without it the routes answer that this server cannot post-train. The training itself runs in the
+// penscript-torch helper (adapt_process.h): the server never loads libtorch.
 #ifdef PENSCRIPT_RNN_HAVE_CORPUS
 #include "synth/rnn/adapt.h"
+#include "synth/rnn/adapt_process.h"
 #include "synth/rnn/rnn_engine.h"
+#include "synth/rnn/torch_helper.h"
 #endif
 
 namespace server {
@@ -121,12 +124,12 @@ struct AdaptJob::Impl {
            const std::vector<synth::rnn::StyleSample>& samples) {
     const std::string& style = options.style;
     // Writing on the machine must not wait for the training: this thread runs below the server's
-    // others, and so do the worker threads libtorch starts from it (threads inherit the nice
-    // value).
+    // others, and so does the penscript-torch process it starts, with all its threads (a new
+    // process or thread inherits the nice value of the thread that starts it).
     setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
     json done;
     try {
-      const synth::rnn::AdaptResult r = synth::rnn::adapt_style(
+      const synth::rnn::AdaptResult r = synth::rnn::adapt_in_helper(
           options, samples,
           [&](const synth::rnn::AdaptProgress& p) {
             json update = {{"step", p.step},
@@ -171,7 +174,7 @@ struct AdaptJob::Impl {
 
 AdaptJob::AdaptJob(Store& store, EventHub& hub) : impl_(std::make_unique<Impl>(store, hub)) {
   // Spinning OpenMP workers slow everything else on a small machine (as `penscript adapt` does);
-  // set before libtorch's first use, which is in the worker.
+  // the penscript-torch process inherits it.
   setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
 }
 
@@ -199,6 +202,11 @@ json AdaptJob::start(const std::string& style, const json& request) {
                             std::to_string(records.size()) +
                             ". Write a few more: 10 to 20 lines adapt best.");
   const synth::rnn::ModelInfo info = base_network_info(synth::rnn::default_model_path());
+  try {
+    synth::rnn::torch_helper_path();
+  } catch (const std::runtime_error& e) {
+    throw ApiError(400, e.what());
+  }
   std::vector<synth::rnn::StyleSample> samples;
   for (const SampleRecord& r : records) {
     synth::rnn::StyleSample s;
@@ -258,6 +266,12 @@ json AdaptJob::status(const std::string& style) {
   const std::string model = synth::rnn::default_model_path();
   s["available"] = fs::exists(model);
   if (!s["available"]) s["reason"] = "the handwriting network " + model + " is missing";
+  try {
+    synth::rnn::torch_helper_path();
+  } catch (const std::runtime_error& e) {
+    s["available"] = false;
+    s["reason"] = e.what();
+  }
 #else
   s["available"] = false;
   s["reason"] = "this penscript was built without the handwriting network (libtorch)";

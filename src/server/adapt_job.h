@@ -1,7 +1,8 @@
 // Post-training a stored style from the Styles page (issue #7): one run at a time, on its own
-// thread, of synth::rnn::adapt_style() (src/synth/rnn/adapt.h) on the style's lines in the
-// database; its progress is published as "adapt" events on /api/events, and it can be cancelled
-// (the best parameters so far are kept, or nothing when nothing beat the pretrained network). The
+// thread, of synth::rnn::adapt_style() (src/synth/rnn/adapt.h) in the penscript-torch helper
+// process (src/synth/rnn/adapt_process.h) on the style's lines in the database; its progress is
+// published as "adapt" events on /api/events, and it can be cancelled (the best parameters so far
+// are kept, or nothing when nothing beat the pretrained network). The
 // style file it writes, models/styles/NAME.psstyle, is what `--style NAME` loads, from the Write
 // page or `penscript write`. The stored lines are only read.
 //

@@ -3,7 +3,9 @@
 // with `--style NAME`: the adapted parameters (only the part of the network that was trained),
 // one of the person's lines for priming, and the fingerprint of the base network it was adapted
 // from (a style of another base network is refused). libtorch stays behind this header:
-// adapt_style() is in penscript_rnn_torch; the types and parse_trainable() are in penscript_rnn.
+// adapt_style() is in penscript_rnn_torch (linked into the penscript-torch helper, tests and
+// benchmarks); the types and parse_trainable() are in penscript_rnn, and a process without libtorch
+// (penscript serve) runs adapt_style() in the helper through adapt_process.h.
 //
 // What keeps a dozen lines from destroying what the network learnt on 12 000 (docs/training.md):
 // only the upper part of the network trains by default (the last LSTM layer and the mixture
