@@ -23,7 +23,7 @@ if(TARGET penscript_vm AND TARGET penscript_link AND TARGET penscript_text AND T
    AND TARGET penscript_journal)
   add_library(penscript_bench_lib vm_run.cpp pages.cpp svg_canvas.cpp shaping.cpp precision.cpp
                                   speed.cpp backlash.cpp synth_bench.cpp shaping_bench.cpp
-                                  long_run.cpp)
+                                  long_run.cpp startup.cpp)
   target_include_directories(penscript_bench_lib PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
   target_link_libraries(penscript_bench_lib
     PUBLIC penscript_ink penscript_vm penscript_link penscript_text penscript_synth

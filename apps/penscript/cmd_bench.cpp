@@ -1,10 +1,12 @@
-// penscript bench precision|speed|synth|backlash|shaping|faults|long: the paper's measurements on
-// the virtual machine (simulated time), each against its baseline in the same run; faults is issue
-// 10's: one job streamed under each injected fault, compared stroke by stroke with the clean run.
+// penscript bench precision|speed|synth|backlash|shaping|faults|long|startup: the paper's
+// measurements on the virtual machine (simulated time), each against its baseline in the same run;
+// faults is issue 10's: one job streamed under each injected fault, compared stroke by stroke with
+// the clean run; startup is issue 22's: wall time and peak memory of starting the commands.
 // Results as JSON (with --json: one object on the last line) and SVG plots in --out.
 #include <sys/stat.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -16,6 +18,7 @@
 #include "bench/precision.h"
 #include "bench/shaping_bench.h"
 #include "bench/speed.h"
+#include "bench/startup.h"
 #include "bench/svg_canvas.h"
 #include "bench/synth_bench.h"
 #include "command.h"
@@ -36,6 +39,8 @@ struct BenchArgs {
   int pages = 20;                    // long: pages of the document
   bool compensate_backlash = false;  // speed: the firmware takes up the profile's backlash
   bool no_ramp = false;              // speed: every lift straight to the up height
+  bool repeats_given = false;        // startup runs 11 times unless --repeats says otherwise
+  std::string program;               // startup: the penscript to measure ("" = this one)
 };
 
 void make_dir(const std::string& dir) {
@@ -137,6 +142,17 @@ void print_summary(const std::string& which, const nlohmann::json& j) {
         j["rss_first_page_kib"].get<long>(), j["rss_last_page_kib"].get<long>(),
         j["page_count"].get<int>(), j["rss_growth_first_to_last_kib"].get<long>(),
         j["rss_range_kib"].get<long>(), j["underruns"].get<size_t>());
+  } else if (which == "startup") {
+    std::printf("%s, median of %d runs (target: under %.0f ms and %.0f MB)\n",
+                j["program"].get<std::string>().c_str(), j["runs"].get<int>(),
+                j["target_ms"].get<double>(), j["target_mb"].get<double>());
+    for (const auto& c : j["commands"]) {
+      std::printf("%-20s %8.1f ms wall (%.1f-%.1f) %7.1f ms CPU %7.1f MB%s\n",
+                  c["name"].get<std::string>().c_str(), c["median_ms"].get<double>(),
+                  c["min_ms"].get<double>(), c["max_ms"].get<double>(),
+                  c["median_cpu_ms"].get<double>(), c["median_max_rss_mb"].get<double>(),
+                  c["within_target"].get<bool>() ? "" : "  over the target");
+    }
   } else if (which == "shaping") {
     for (const auto& v : j["variants"]) {
       std::printf(
@@ -228,6 +244,13 @@ int run_bench(const BenchArgs& a) {
                    p["wall_s"].get<double>(), p["rss_kib"].get<size_t>());
     };
     j = bench::run_long(profile, o);
+  } else if (a.which == "startup") {
+    bench::StartupOptions o;
+    o.program =
+        a.program.empty() ? std::filesystem::read_symlink("/proc/self/exe").string() : a.program;
+    if (a.repeats_given) o.runs = a.repeats;
+    o.out_dir = a.out_dir;
+    j = bench::run_startup(o);
   } else if (a.which == "faults") {
     bench::FaultsBenchOptions o;
     o.seeds = a.repeats;
@@ -238,8 +261,9 @@ int run_bench(const BenchArgs& a) {
     }
     j = bench::run_faults_bench(profile, o);
   } else {
-    throw std::invalid_argument("unknown benchmark '" + a.which +
-                                "': precision, speed, synth, backlash, shaping, faults or long");
+    throw std::invalid_argument(
+        "unknown benchmark '" + a.which +
+        "': precision, speed, synth, backlash, shaping, faults, long or startup");
   }
   j["profile"] = profile.name;
   const std::string path =
@@ -261,10 +285,10 @@ const app::CommandRegistration kBench{app::Command{
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<BenchArgs>();
       sub.add_option("which", a->which,
-                     "precision, speed, synth, backlash, shaping, faults or long")
+                     "precision, speed, synth, backlash, shaping, faults, long or startup")
           ->required()
           ->check(CLI::IsMember(
-              {"precision", "speed", "synth", "backlash", "shaping", "faults", "long"}));
+              {"precision", "speed", "synth", "backlash", "shaping", "faults", "long", "startup"}));
       sub.add_flag("--json", a->json, "print the results as one JSON object on the last line");
       sub.add_option("--profile", a->profile_file,
                      "machine profile JSON (default: profiles/default.json)");
@@ -286,9 +310,13 @@ const app::CommandRegistration kBench{app::Command{
           ->check(CLI::Range(1, 10));
       sub.add_option("--repeats", a->repeats,
                      "synth: runs per engine (the median is reported); faults: jobs per fault "
-                     "and rate (seeds 1..N)")
+                     "and rate (seeds 1..N); startup: runs per command (default 11)")
           ->capture_default_str()
-          ->check(CLI::Range(1, 100));
+          ->check(CLI::Range(1, 100))
+          ->each([a](const std::string&) { a->repeats_given = true; });
+      sub.add_option("--program", a->program,
+                     "startup: the penscript to measure (default: this one), e.g. an older build")
+          ->check(CLI::ExistingFile);
       sub.add_option("--seed", a->seed, "handwriting seed")->capture_default_str();
       sub.add_option("--size", a->size, "x-height in mm")
           ->capture_default_str()
