@@ -18,8 +18,8 @@ set_target_properties(penscript PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 
 # penscript-torch: the commands that need libtorch (train, adapt, and adapt-job for the web
 # server's Adapt button), beside penscript, which execs or runs it (cmd_torch.cpp,
-# src/synth/rnn/torch_helper.h). penscript itself never links libtorch: it starts in milliseconds
-# (`penscript bench startup`, docs/benchmarks.md). Its main() is penscript's.
+# src/synth/rnn/torch_helper.h). penscript itself never links libtorch, so it starts in tens of
+# milliseconds (`penscript bench startup`, docs/benchmarks.md). Its main() is penscript's.
 if(TARGET penscript_rnn_torch)
   file(GLOB PENSCRIPT_TORCH_COMMAND_SOURCES CONFIGURE_DEPENDS
        ${CMAKE_CURRENT_SOURCE_DIR}/torch/cmd_*.cpp)
