@@ -16,7 +16,7 @@ CORPUS=${PENSCRIPT_UNIPEN_CORPUS:-out/unipen-corpus}
 MODEL=models/unipen/handwriting.psrnn
 WARM_START=models/handwriting.psrnn
 
-[ -x build/release/penscript ] || bash scripts/build.sh
+[ -x build/release/penscript ] && [ -x build/release/penscript-torch ] || bash scripts/build.sh
 PENSCRIPT=build/release/penscript
 if [ ! -f "$CORPUS/meta.json" ]; then
   "$PENSCRIPT" corpus --unipen "$UNIPEN" -o "$CORPUS" --seed 1 --sheet "$CORPUS/sheets"
