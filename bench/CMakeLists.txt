@@ -8,7 +8,7 @@ endforeach()
 
 # Streaming under injected faults (issue 10): the link and the VM only, for the fault tests too.
 if(TARGET penscript_vm AND TARGET penscript_link)
-  add_library(penscript_bench_faults faults.cpp stroke_match.cpp)
+  add_library(penscript_bench_faults faults.cpp faults_wall.cpp stroke_match.cpp)
   target_include_directories(penscript_bench_faults PUBLIC ${PROJECT_SOURCE_DIR}/src
                                                            ${PROJECT_SOURCE_DIR})
   target_link_libraries(penscript_bench_faults
@@ -16,6 +16,9 @@ if(TARGET penscript_vm AND TARGET penscript_link)
     PRIVATE penscript_warnings)
   add_executable(faults_bench faults_main.cpp)
   target_link_libraries(faults_bench PRIVATE penscript_bench_faults penscript_warnings)
+  # The same on the wall clock, over a pseudo-terminal (issue 23): `penscript bench faults --wall`.
+  add_executable(faults_wall_bench faults_wall_main.cpp)
+  target_link_libraries(faults_wall_bench PRIVATE penscript_bench_faults penscript_warnings)
 endif()
 
 # The benchmarks run the virtual machine; the deviation measure is ink's (src/ink/deviation.h).

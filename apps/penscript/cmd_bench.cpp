@@ -4,6 +4,7 @@
 // Results as JSON (with --json: one object on the last line) and SVG plots in --out.
 #include <sys/stat.h>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "bench/backlash.h"
 #include "bench/drawing_precision.h"
 #include "bench/faults.h"
+#include "bench/faults_wall.h"
 #include "bench/long_run.h"
 #include "bench/precision.h"
 #include "bench/shaping_bench.h"
@@ -36,6 +38,8 @@ struct BenchArgs {
   int pages = 20;                    // long: pages of the document
   bool compensate_backlash = false;  // speed: the firmware takes up the profile's backlash
   bool no_ramp = false;              // speed: every lift straight to the up height
+  bool wall = false;                 // faults: on the wall clock, over a pseudo-terminal
+  double vm_speed = 200;             // faults --wall: the served VM's speed, times real time
 };
 
 void make_dir(const std::string& dir) {
@@ -128,6 +132,26 @@ void print_summary(const std::string& which, const nlohmann::json& j) {
     for (const auto& e : j["skips"]) {
       std::printf("%s: %s, home check: %s\n", e["spec"].get<std::string>().c_str(),
                   e["outcome"].get<std::string>().c_str(), e["check"].get<std::string>().c_str());
+    }
+  } else if (which == "faults-wall") {
+    std::printf("one job: %zu moves, %zu strokes, at %gx real time over a pseudo-terminal:\n",
+                j["moves_per_job"].get<size_t>(), j["strokes_per_job"].get<size_t>(),
+                j["speed"].get<double>());
+    // A rate where no job finished has no medians (null in the JSON).
+    auto fig = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
+    for (const auto& r : j["rates"]) {
+      size_t lost = 0, doubled = 0, capped = 0;
+      for (const auto& run : r["runs"]) {
+        lost += run["strokes_lost"].get<size_t>();
+        doubled += run["strokes_doubled"].get<size_t>();
+        capped += run["capped"].get<bool>();
+      }
+      std::printf(
+          "%.3f of each fault: %zu/%zu jobs done (%zu capped), wall %.2f s (%.2fx), machine "
+          "%.1f s (%.2fx), strokes lost %zu, doubled %zu\n",
+          r["rate_each"].get<double>(), r["jobs_done"].get<size_t>(), r["runs"].size(), capped,
+          fig(r["median_wall_s"]), fig(r["wall_ratio"]), fig(r["median_machine_s"]),
+          fig(r["machine_ratio"]), lost, doubled);
     }
   } else if (which == "long") {
     std::printf(
@@ -228,6 +252,16 @@ int run_bench(const BenchArgs& a) {
                    p["wall_s"].get<double>(), p["rss_kib"].get<size_t>());
     };
     j = bench::run_long(profile, o);
+  } else if (a.which == "faults" && a.wall) {
+    bench::WallBenchOptions o;
+    o.seeds = a.repeats;
+    o.speed = a.vm_speed;
+    if (a.tiny) {
+      o.rates = {0.001};
+      o.seeds = 1;
+      o.strokes = 3;
+    }
+    j = bench::run_faults_wall_bench(profile, o);
   } else if (a.which == "faults") {
     bench::FaultsBenchOptions o;
     o.seeds = a.repeats;
@@ -242,13 +276,14 @@ int run_bench(const BenchArgs& a) {
                                 "': precision, speed, synth, backlash, shaping, faults or long");
   }
   j["profile"] = profile.name;
+  const std::string name = a.which == "faults" && a.wall ? "faults-wall" : a.which;
   const std::string path =
-      a.out_dir + "/bench-" + a.which + (a.drawing.empty() ? "" : "-drawing") + ".json";
+      a.out_dir + "/bench-" + name + (a.drawing.empty() ? "" : "-drawing") + ".json";
   bench::write_text_file(path, j.dump(2) + "\n");
   if (a.json) {
     std::cout << j.dump() << std::endl;
   } else {
-    print_summary(a.which, j);
+    print_summary(name, j);
     std::printf("full results: %s\n", path.c_str());
   }
   return 0;
@@ -304,6 +339,14 @@ const app::CommandRegistration kBench{app::Command{
                    "speed: the firmware takes up the profile's backlash on the page runs");
       sub.add_flag("--no-ramp", a->no_ramp,
                    "speed: every lift goes straight to the up height (no ramped travel)");
+      sub.add_flag("--wall", a->wall,
+                   "faults: on the wall clock, the VM served on a pseudo-terminal: wall and "
+                   "machine time at 0.1 % and 1 % of each fault against fault-free");
+      sub.add_option("--vm-speed", a->vm_speed,
+                     "faults --wall: virtual machine speed, times real "
+                     "time")
+          ->capture_default_str()
+          ->check(CLI::Range(1.0, 2000.0));
       return [a] { return run_bench(*a); };
     }}};
 
