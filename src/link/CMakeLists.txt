@@ -7,7 +7,7 @@ target_link_libraries(penscript_link PUBLIC penscript_machine PRIVATE penscript_
 
 if(BUILD_TESTING)
   penscript_test(link_tests SOURCES tests/protocol_test.cpp tests/streamer_test.cpp
-                 tests/rtt_estimator_test.cpp
+                 tests/rtt_estimator_test.cpp tests/recovery_test.cpp
                  tests/serial_port_test.cpp tests/pty_pair.cpp LIBS penscript_link)
   target_include_directories(link_tests PRIVATE ${PROJECT_SOURCE_DIR})  # firmware/core/crc32.h
 endif()

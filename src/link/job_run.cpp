@@ -1,18 +1,32 @@
 // Streamer::run: one job on the link. Every queued command goes out as a numbered line; the
 // firmware runs a number only when it is the one it expects next, so each line runs at most once
 // and in order whatever the wire does to it. This side has to make sure every line gets there:
-//  - an ERR with RESEND:<n>, a line refused as damaged, or a line unanswered for ack_timeout_s
-//    starts a resync: a line end (to finish a line that lost its own), two probes "N0 STATUS"
-//    (never a valid number: always answered ERR 14 RESEND:<expected>) and a plain STATUS as a
-//    fence. Replies before the fence's are the old window's and are not acted on; at the fence the
-//    streamer goes back to the number both probes gave and sends on from there.
+//  - an ERR with RESEND:<n> for a line it has sent sends again from n at once (go-back-N); the
+//    refusals of the lines sent behind it are old news and ignored (the streamer counts the
+//    answers still due: each line gets one). Each such loss halves the window of lines sent ahead
+//    of their answers, and each line accepted widens it again (as TCP's congestion window): on a
+//    noisy line every lost line costs the lines behind it.
+//  - when every answer due has come and lines are still unanswered (their answers came damaged),
+//    it sends again from the oldest at once; it does not wait for a timeout.
+//  - a line unanswered for the reply timeout (the measured round trip, as TCP's:
+//    rtt_estimator.h), a RESEND below the oldest line kept, or a refusal without one starts a
+//    resync: a line end (to finish a line that lost its own), three probes "N0 STATUS" (never a
+//    valid number: always answered ERR 14 RESEND:<expected>; eight after a round that failed) and
+//    a plain STATUS as a fence. Replies before the fence's are the old window's and are not acted
+//    on; at the fence the streamer goes back to the number two answers agreed on.
+//  - the firmware is kept fed meanwhile: right behind each round's fence go the few lines it most
+//    likely wants next, so they run a round trip sooner when the guess was right; when it was
+//    wrong, the firmware refuses them (it runs a number only when it is the one it expects) and
+//    the streamer knows their refusals are stale.
 //  - replies carry no checksum, so only a reply exactly as the firmware prints it counts
 //    (Message::exact), an OK's ID must be a line in flight and a DONE's an accepted one, and a
 //    DONE that skips ahead is believed only once a later one agrees (or STATUS says IDLE).
 // Typed commands and the control lines (STATUS probes, PAUSE, RESUME, STOP and the pen lift after
 // it) stay plain: they take no line number, so they can never be confused with a job's line.
 #include <algorithm>
+#include <deque>
 #include <sstream>
+#include <utility>
 
 #include "line_log.h"
 #include "streamer.h"
@@ -43,6 +57,21 @@ bool transient(long code) {
   return code != 10 && code != 11 && code != 12;
 }
 
+size_t count_of(const std::string& line, const char* what) {
+  size_t n = 0;
+  for (size_t at = line.find(what); at != std::string::npos; at = line.find(what, at + 1)) ++n;
+  return n;
+}
+
+// How many final replies (an OK or an ERR) a damaged line most likely was: none when it kept
+// letters of a DONE, a STATUS or a DRIFT; more than one when a lost line end merged replies.
+long final_replies_in(const std::string& line) {
+  for (const char* other : {"DON", "ONE", "STAT", "ATUS", "IDLE", "MOVING", "HOMED", "DRIFT"}) {
+    if (line.find(other) != std::string::npos) return 0;
+  }
+  return static_cast<long>(std::max<size_t>(1, count_of(line, "ERR") + count_of(line, "OK")));
+}
+
 }  // namespace
 
 class Streamer::Run {
@@ -66,6 +95,8 @@ class Streamer::Run {
       for (double t : o_.move_time_s) total_est_ += t;
     }
     free_ = s.info_.capacity > 0 ? s.info_.capacity : 1;
+    capacity_ = free_;
+    window_ = static_cast<double>(capacity_);
   }
 
   StreamResult go() {
@@ -80,6 +111,7 @@ class Streamer::Run {
       finish(StreamResult::Outcome::kLinkLost,
              std::string("the link to the machine was lost: ") + e.what() + ".");
     }
+    result_.reply_timeout_s = s_.rtt_.timeout_s();
     report();
     return result_;
   }
@@ -89,25 +121,28 @@ class Streamer::Run {
   using Outcome = StreamResult::Outcome;
 
   void turn() {
+    const double rto = s_.rtt_.timeout_s();
     if (phase_ == Phase::kStreaming && cancel_ && cancel_->load()) {
       begin_stop(Outcome::kCancelled, "stopped by the user");
     }
     if (phase_ == Phase::kStreaming && !resyncing_) {
       if (s_.pause_wanted_.load() != paused_sent_) {
         paused_sent_ = !paused_sent_;
-        link_.write(paused_sent_ ? "PAUSE\n" : "RESUME\n");
+        send(paused_sent_ ? "PAUSE\n" : "RESUME\n");
+        control_sent_ = true;  // until its OK: a refusal may be its, and only a resync tells
       }
       fill();
       if (all_logged() && accepted_ == log_.end() - 1 && done_ == accepted_ && !confirm_sent_) {
         // Every DONE came: a STATUS saying IDLE confirms it (a DONE could have come damaged).
-        link_.write("STATUS\n");
+        send("STATUS\n");
         confirm_sent_ = true;
         confirm_at_ = link_.now_s();
       }
     }
     std::string line;
-    if (!s_.next_line(0.25, line)) {
-      on_silence();
+    if (!s_.next_line(wait_s(rto), line)) {
+      on_partial(rto);
+      on_silence(rto);
       return;
     }
     last_heard_ = link_.now_s();
@@ -115,12 +150,90 @@ class Streamer::Run {
     on_line(line);
   }
 
+  // How long the turn may wait for a reply: until the next timer is due (a reply timeout of a few
+  // milliseconds must not wait out a quarter of a second), at most 0.25 s.
+  double wait_s(double rto) const {
+    const double now = link_.now_s();
+    double wait = 0.25;
+    auto until = [&](double t) { wait = std::min(wait, std::max(0.001, t - now)); };
+    if (resyncing_) until(resync_at_ + std::min(rto, o_.resync_timeout_s));
+    if (!resyncing_ && ack_since_ >= 0 && send_pos_ - 1 > accepted_) until(ack_since_ + rto);
+    if (confirm_sent_) until(confirm_at_ + rto);
+    if (partial_since_ >= 0) until(partial_since_ + rto);
+    return wait;
+  }
+
+  // Bytes of a reply without its line end for the reply timeout: the line end was lost, and the
+  // reply waits for the next one to come (as its damaged head). When nothing else is due to come
+  // (the last DONE of a job), a STATUS makes it come, rather than the quiet probe's long wait.
+  void on_partial(double rto) {
+    if (s_.buffer_.empty()) {
+      partial_since_ = -1;
+      return;
+    }
+    const double now = link_.now_s();
+    if (partial_since_ < 0) partial_since_ = now;
+    if (now - partial_since_ <= rto || phase_ != Phase::kStreaming || resyncing_) return;
+    partial_since_ = now;
+    if (send_pos_ - 1 > accepted_) return;  // the ack timeout sees to lines in flight
+    ++result_.garbled_probes;
+    send("STATUS\n");
+    confirm_sent_ = all_logged() && accepted_ == log_.end() - 1;
+    confirm_at_ = now;
+  }
+
   // The confirming STATUS's own OK, so that the next command does not take it for its reply.
   void swallow_trailing_ok() {
     std::string line;
-    if (!s_.next_line(o_.ack_timeout_s, line)) return;
+    if (!s_.next_line(s_.rtt_.timeout_s(), line)) return;
     const Message m = parse_message(line);
     if (m.kind != Message::Kind::kOk || m.id >= 0) s_.buffer_.insert(0, line + "\n");
+  }
+
+  // Writes lines that get `replies` final replies (an OK or an ERR) between them: what is still
+  // due tells a damaged reply that was the last one due from one with more behind it.
+  void send(const std::string& bytes, long replies = 1) {
+    link_.write(bytes);
+    answers_due_ += replies;
+  }
+
+  // `n` final replies came (exact, or damaged but most likely OKs or ERRs).
+  void answered(long n = 1) {
+    answers_due_ = std::max(0L, answers_due_ - n);
+    old_answers_ = std::max(0L, old_answers_ - n);
+  }
+
+  // Every reply due has come, and lines are still unanswered: their answers came damaged, or
+  // the lines were lost. Their answer is not coming: send again from the oldest not accepted,
+  // now (the firmware answers it with its OK again, or with the RESEND that says where it is).
+  void all_answered() {
+    if (answers_due_ > 0 || phase_ != Phase::kStreaming) return;
+    if (resyncing_) return round_answered();
+    if (!synced_ || send_pos_ - 1 <= accepted_) return;
+    ++result_.garbled_probes;
+    go_back(accepted_ + 1);
+  }
+
+  // Every answer of a resync's round came and none was the fence (it came damaged, or its
+  // STATUS did and was refused): take what the probes said, or ask again now.
+  void round_answered() {
+    ++result_.garbled_probes;
+    if (agreed_resend() >= 0) return end_resync(nullptr, free_);
+    start_resync();
+  }
+
+  // Sends again from `number` (which the firmware asked for, or the oldest not accepted): the
+  // answers still due are to lines sent before, and their RESENDs are old news. A line lost or
+  // damaged halves the window of lines sent ahead of their answers (as TCP's congestion window):
+  // on a noisy line each lost line costs the lines behind it, which the firmware refuses.
+  void go_back(long number) {
+    ++result_.go_backs;
+    // At most the lines after `number` sent so far are still to answer (what is due may be
+    // overcounted: a merged reply that kept no letters is counted as none).
+    old_answers_ = std::min(answers_due_, std::max(0L, sent_high_ - number));
+    send_pos_ = number;
+    ack_since_ = -1;  // the reply timeout runs from the line sent again
+    window_ = std::max(kMinWindow, window_ / 2);
   }
 
   bool all_logged() const {
@@ -131,7 +244,13 @@ class Streamer::Run {
   // Sends lines (new, or again after a resync) while the firmware's queue has room for them.
   void fill() {
     bool sent_any = false;
-    while (send_pos_ - 1 - accepted_ < free_) {
+    // The queue holds at most the lines sent and not finished (none when every line accepted has
+    // finished): a FREE below that is stale or lost a digit on the way (FREE:30 read as FREE:0
+    // would stall the job until the quiet probe). The lines sent and not accepted are counted
+    // against it below, so this never overfills the queue.
+    const long free =
+        done_ == accepted_ ? capacity_ : std::max(free_, capacity_ - (sent_high_ - done_));
+    while (send_pos_ - 1 - accepted_ < std::min(free, static_cast<long>(window_))) {
       if (send_pos_ == log_.end()) {
         if (o_.home && !home_logged_) {
           log_.add(LineLog::Kind::kHome, -1);
@@ -159,11 +278,15 @@ class Streamer::Run {
         e.kind == LineLog::Kind::kHome
             ? "HOME"
             : without_newline(move_line(job_.moves[static_cast<size_t>(e.move)]));
-    link_.write(numbered_line(number, command));
+    send(numbered_line(number, command));
     if (number <= sent_high_) {
       ++result_.resends;
+      // Karn's rule: an answer to a line sent twice may be to either copy, and the lines after it
+      // are answered only once it is: none of them times a round trip.
+      while (!first_sent_.empty() && first_sent_.back().first >= number) first_sent_.pop_back();
     } else {
       sent_high_ = number;
+      first_sent_.push_back({number, link_.now_s()});
       if (e.kind == LineLog::Kind::kMove) {
         ++p_.sent;
         if (o_.on_move) o_.on_move(e.move, MoveEvent::kSent);
@@ -188,27 +311,25 @@ class Streamer::Run {
                                          " (all motion stopped; it needs HOME before anything "
                                          "else).");
     }
-    if (!m.exact) {
-      ++result_.garbled;
-      swallow_ok_ = false;
-      // A damaged ERR was most likely a RESEND: no need to wait for the timeout.
-      if (line.rfind("ERR", 0) == 0 && phase_ == Phase::kStreaming && !resyncing_) start_resync();
-      return;
-    }
+    if (!m.exact) return on_garbled(line);
     if (resyncing_) silent_rounds_ = 0;  // it is talking
     if (swallow_ok_) {
       swallow_ok_ = false;
-      if (m.kind == Message::Kind::kOk && m.id < 0) return;  // the fence's own OK
+      if (m.kind == Message::Kind::kOk && m.id < 0) return answered();  // the fence's own OK
     }
+    const bool old = old_answers_ > 0;  // an answer to a line sent before the last go-back
+    if (m.kind == Message::Kind::kOk || m.kind == Message::Kind::kErr) answered();
     switch (m.kind) {
       case Message::Kind::kOk:
-        return on_ok(m);
+        on_ok(m);
+        return all_answered();
       case Message::Kind::kDone:
         return on_done(m);
       case Message::Kind::kStatus:
         return on_status(m);
       case Message::Kind::kErr:
-        return on_err(m, line);
+        on_err(m, line, old);
+        return all_answered();
       case Message::Kind::kDrift:
         if (m.id == check_line_ && m.id > done_) {
           result_.home_check.reported = true;
@@ -222,19 +343,52 @@ class Streamer::Run {
     }
   }
 
+  // A reply that is not exactly a firmware message. It may have been the answer a timer waits for
+  // (an OK, a RESEND, a STATUS): ask at once rather than wait the timeout out.
+  void on_garbled(const std::string& line) {
+    ++result_.garbled;
+    swallow_ok_ = false;
+    const long finals = final_replies_in(line);
+    const bool final_reply = finals > 0;
+    if (final_reply) {
+      answered(finals);
+      all_answered();
+    }
+    if (phase_ != Phase::kStreaming || resyncing_) return;
+    // A damaged DONE needs nothing: the next DONE, or the STATUS at the end, says as much.
+    if (send_pos_ - 1 > accepted_) return;  // lines await answers: all_answered() sees to them
+    if (confirm_sent_ || (all_logged() && accepted_ == log_.end() - 1)) {
+      // Maybe the end-of-job STATUS's answer, or one of the last DONEs: ask again now.
+      ++result_.garbled_probes;
+      confirm_now();
+    }
+  }
+
+  // The STATUS that ends a job: IDLE says every line accepted has run.
+  void confirm_now() {
+    send("STATUS\n");
+    confirm_sent_ = true;
+    confirm_at_ = link_.now_s();
+  }
+
   void on_ok(const Message& m) {
     if (phase_ == Phase::kLifting) {
       if (m.id >= 0 && lift_id_ < 0) lift_id_ = m.id;  // everything older came before STOP's OK
       return;
     }
     if (m.id >= 0) {
-      if (m.id > accepted_ && m.id < send_pos_) {  // else a repeated answer or a damaged ID
+      if (m.id >= stale_resend_ - 1) stale_left_ = 0;  // past the speculative lines' refusals
+      if (m.id == sent_high_ && !resyncing_) answers_due_ = old_answers_ = 0;  // the last due
+      // Any line ever sent: a go-back may have been for a damaged or old RESEND.
+      if (m.id > accepted_ && m.id <= sent_high_) {  // else a repeated answer or a damaged ID
+        sample_round_trip(m.id);
         accept_to(m.id);
         if (!resyncing_) free_ = m.free;
       }
       return;
     }
     // A plain line's OK: STOP's (the firmware sends it at rest), or a probe's or PAUSE's.
+    control_sent_ = false;
     if (resyncing_ && resend_seen_.size() >= 2) return end_resync(nullptr, m.free);
     if (phase_ == Phase::kStopping) {
       if (o_.home && !homed_) {
@@ -253,7 +407,7 @@ class Streamer::Run {
         phase_ = Phase::kFinished;
         return;
       }
-      link_.write(lift_line(o_.pen_up_z));
+      send(lift_line(o_.pen_up_z));
       phase_ = Phase::kLifting;
     } else if (phase_ == Phase::kStreaming && !resyncing_) {
       free_ = m.free;
@@ -269,6 +423,13 @@ class Streamer::Run {
       return;
     }
     if (m.id <= done_ || m.id > accepted_) return;  // old news, or damaged
+    // How often DONEs come (a smoothed interval): their silence for much longer says one was lost.
+    const double now = link_.now_s();
+    if (last_done_at_ > 0) {
+      const double gap = now - last_done_at_;
+      done_gap_s_ = done_gap_s_ > 0 ? 0.875 * done_gap_s_ + 0.125 * gap : gap;
+    }
+    last_done_at_ = now;
     if (phase_ == Phase::kStreaming && !resyncing_) free_ = m.free;
     if (tentative_ > done_ && m.id > tentative_) finish_to(tentative_);  // a later one agrees
     if (m.id == done_ + 1) {
@@ -276,6 +437,9 @@ class Streamer::Run {
       tentative_ = -1;
     } else {
       tentative_ = m.id;  // a DONE was lost, or this one is damaged: wait for the next
+      // No next one comes after the job's last: STATUS says whether all has run.
+      if (phase_ == Phase::kStreaming && all_logged() && m.id == log_.end() - 1 && !confirm_sent_)
+        confirm_now();
     }
     // The firmware's queue is empty, yet the job has lines it has not been given: a stall.
     if (phase_ == Phase::kStreaming && done_ == accepted_ &&
@@ -303,7 +467,7 @@ class Streamer::Run {
       // before calling it a reset. A reset firmware refuses every numbered line meanwhile (its
       // numbering starts at 1 again), so nothing runs while the answer is awaited.
       unhomed_once_ = true;
-      link_.write("STATUS\n");
+      send("STATUS\n");
       return;
     }
     if (m.homed) unhomed_once_ = false;
@@ -326,7 +490,7 @@ class Streamer::Run {
     }
   }
 
-  void on_err(const Message& m, const std::string& line) {
+  void on_err(const Message& m, const std::string& line, bool old) {
     const long code = std::strtol(m.code.c_str(), nullptr, 10);
     if (phase_ == Phase::kStopping || phase_ == Phase::kLifting) {
       if (m.resend >= 0 || code == 14 || code == 13) return;  // a job line's late answer
@@ -338,8 +502,25 @@ class Streamer::Run {
       if (m.resend >= 0) resend_seen_.push_back(m.resend);
       return;
     }
+    if (m.resend >= 0 && m.resend == stale_resend_ && stale_left_ > 0) {
+      --stale_left_;  // a speculative line's refusal, from before the line it wants went again
+      return;
+    }
+    if (m.resend >= 0 && old) return;  // from before the lines it wants went again
+    if (m.resend >= log_.first() && m.resend <= accepted_) return;  // it has taken that since
+    if (m.resend > accepted_ && m.resend <= sent_high_) {
+      // It refused a line (damaged, or after a lost one) and says which it wants: send from
+      // there at once; the refusals behind this one are old news.
+      return go_back(m.resend);
+    }
+    if (m.resend > sent_high_) return;  // nothing sent is missing: a damaged number, or a copy
+    if (m.resend < 0 && transient(code) && send_pos_ - 1 > accepted_ && !control_sent_) {
+      // A numbered line damaged where its number was: refused, the RESENDs of the lines behind
+      // it (or all_answered(), when it was the last) say where the firmware stands.
+      return;
+    }
     if (m.resend >= 0 || transient(code)) {
-      start_resync();
+      start_resync(m.resend);
       if (m.resend >= 0) resend_seen_.push_back(m.resend);
       return;
     }
@@ -367,21 +548,43 @@ class Streamer::Run {
     begin_stop(Outcome::kRefused, why.str());
   }
 
-  void on_silence() {
+  void on_silence(double rto) {
     const double now = link_.now_s();
+    // Lines unanswered always have the reply timeout running (a go-back may have reset it and
+    // sent nothing, the window being full).
+    if (ack_since_ < 0 && send_pos_ - 1 > accepted_) ack_since_ = now;
     if (resyncing_) {
-      if (now - resync_at_ > o_.resync_timeout_s) start_resync();
+      if (now - resync_at_ > std::min(rto, o_.resync_timeout_s)) {
+        ++result_.timeouts;
+        // Only silence says the link got slower; answers that came damaged say nothing of that.
+        if (last_heard_ < resync_at_) s_.rtt_.backoff();
+        // Two probes agreed, and the fence came damaged (or lost its line end): that will do.
+        if (agreed_resend() >= 0) return end_resync(nullptr, free_, false);
+        start_resync();
+        round_timed_ = false;  // the fence that comes next may be the old round's
+      }
       return;
     }
     if (phase_ == Phase::kStreaming && ack_since_ >= 0 && send_pos_ - 1 > accepted_ &&
-        now - ack_since_ > o_.ack_timeout_s) {
+        now - ack_since_ > rto) {
+      ++result_.timeouts;
+      if (last_heard_ < ack_since_) s_.rtt_.backoff();
+      window_ = std::max(kMinWindow, window_ / 2);
       return start_resync();  // a line or its OK was lost, or a line never ended
     }
-    if (phase_ == Phase::kStreaming && confirm_sent_ && now - confirm_at_ > o_.ack_timeout_s) {
+    if (phase_ == Phase::kStreaming && confirm_sent_ && now - confirm_at_ > rto) {
       confirm_sent_ = false;  // the confirming STATUS or its answer was lost: ask again
     }
+    if (phase_ == Phase::kStreaming && !confirm_sent_ && all_logged() &&
+        accepted_ == log_.end() - 1 && done_ < accepted_ && done_gap_s_ > 0 &&
+        now - last_heard_ > std::max(rto, 4 * done_gap_s_)) {
+      // All is accepted and the DONEs stopped coming for four of their intervals: the last ones
+      // came damaged. STATUS says whether all has run, rather than the quiet probe's long wait.
+      ++result_.garbled_probes;
+      confirm_now();
+    }
     if (phase_ == Phase::kStreaming && probe_at_ < 0 && now - last_heard_ > o_.quiet_probe_s) {
-      link_.write("STATUS\n");  // nothing heard for long: is it alive? (a lost DONE, too)
+      send("STATUS\n");  // nothing heard for long: is it alive? (a lost DONE, too)
       probe_at_ = now;
     } else if (probe_at_ >= 0 && now - probe_at_ > o_.reply_timeout_s) {
       throw LinkError("the machine stopped answering (no reply to STATUS for " +
@@ -392,8 +595,11 @@ class Streamer::Run {
     }
   }
 
-  void start_resync() {
-    if (synced_ && !resyncing_) ++result_.resyncs;
+  // `wanted`: the RESEND that started it, -1 when none did.
+  void start_resync(long wanted = -1) {
+    const bool first_round = !resyncing_;
+    if (synced_ && first_round) ++result_.resyncs;
+    round_timed_ = true;
     // A noisy line makes many rounds fail, and that is fine; giving up is for a machine that says
     // nothing intelligible at all, or never a RESEND (a firmware without the integrity layer).
     if (++silent_rounds_ > o_.max_resyncs) {
@@ -405,19 +611,54 @@ class Streamer::Run {
     resyncing_ = true;
     resend_seen_.clear();
     resync_at_ = link_.now_s();
-    // Three probes: any two answers in a row that agree will do.
+    // Three probes: any two answers that agree will do. A round that failed was on a noisy
+    // line, where most answers come damaged: the next ones send six.
     const std::string probe = numbered_line(0, "STATUS");
-    link_.write("\n" + probe + probe + probe + "STATUS\n");
+    const int probes = first_round ? 3 : 8;
+    std::string round = "\n";
+    for (int i = 0; i < probes; ++i) round += probe;
+    send(round + "STATUS\n", probes + 1);
+    if (synced_ && phase_ == Phase::kStreaming) speculate(first_round ? wanted : agreed_resend());
+  }
+
+  // Keeps the firmware fed while the resync finds where numbering stands: the lines it most
+  // likely wants next (from the RESENDs heard, else the oldest not accepted) go right behind each
+  // round's fence, so that the firmware takes them a round trip sooner, and goes on taking lines
+  // while rounds fail on a noisy line. A wrong guess costs nothing but bytes: the firmware runs
+  // a number only when it is the one it expects, and end_resync() knows which of their refusals
+  // to ignore (those of earlier rounds come before the fence).
+  void speculate(long wanted) {
+    spec_from_ = wanted > accepted_ && wanted <= sent_high_ ? wanted : accepted_ + 1;
+    spec_end_ = std::min(sent_high_ + 1, spec_from_ + kSpeculativeLines);
+    if (spec_end_ <= spec_from_) {
+      spec_from_ = spec_end_ = -1;
+      return;
+    }
+    spec_at_ = link_.now_s();
+    for (long n = spec_from_; n < spec_end_; ++n) transmit(n);
+  }
+
+  // A round trip timed on a line sent once, from its first sending to its own OK.
+  void sample_round_trip(long id) {
+    while (!first_sent_.empty() && first_sent_.front().first < id) first_sent_.pop_front();
+    if (first_sent_.empty() || first_sent_.front().first != id) return;
+    s_.rtt_.sample(link_.now_s() - first_sent_.front().second);
+    first_sent_.pop_front();
   }
 
   // The fence came: its STATUS, or (when that came damaged) the OK after it.
-  void end_resync(const Message* status, long free) {
+  // `at_fence`: this is the round's fence (or its last answer), not a timeout's guess.
+  void end_resync(const Message* status, long free, bool at_fence = true) {
     resyncing_ = false;
     swallow_ok_ = status != nullptr;
-    // The last two answers before the fence are probes': they must agree (an older one may be
-    // from before lines in flight were accepted, and one number alone may be damaged).
-    const size_t n = resend_seen_.size();
-    if (n < 2 || resend_seen_[n - 1] != resend_seen_[n - 2]) {
+    // A round answered in full times a round trip too (the first resync of a job has no line's).
+    if (round_timed_ && at_fence) s_.rtt_.sample(link_.now_s() - resync_at_);
+    // Two answers must agree (one number alone may be damaged): the newest number given twice.
+    // The probes' answers are the newest and all give the number expected at the fence; an
+    // older answer (to a line in flight) gives the same or, when a line was accepted after it,
+    // a smaller one, which costs lines sent again that the firmware refuses, nothing more.
+    const long e = agreed_resend();
+    if (e < 0) {
       if (++no_resend_rounds_ > o_.max_resyncs) {
         throw LinkError("the machine did not tell where line numbering stands after " +
                         std::to_string(o_.max_resyncs) +
@@ -427,7 +668,6 @@ class Streamer::Run {
       return start_resync();
     }
     no_resend_rounds_ = 0;
-    const long e = resend_seen_.back();
     if (!synced_) {
       log_.reset(e);
       accepted_ = told_ = done_ = sent_high_ = e - 1;
@@ -445,7 +685,7 @@ class Streamer::Run {
                           " (it restarted, and its banner came damaged): its position is lost; "
                           "nothing more was sent. It needs HOME before anything else.");
       }
-      if (e > send_pos_) return start_resync();  // a line never sent: a damaged number
+      if (e > sent_high_ + 1) return start_resync();  // a line never sent: a damaged number
       if (e - 1 > accepted_) {
         accept_to(e - 1);
       } else {
@@ -456,18 +696,60 @@ class Streamer::Run {
     free_ = free;
     ack_since_ = -1;
     confirm_sent_ = false;
+    // The firmware answers in order: when the fence is this round's own, all that is due is its
+    // OK and the speculative lines' answers. Else what more is due is the later round's: old news,
+    // as after a go-back.
+    const long spec = spec_from_ >= 0 ? spec_end_ - spec_from_ : 0;
+    const long after_fence = spec + (status ? 1 : 0);
+    if (round_timed_ && at_fence) answers_due_ = after_fence;
+    old_answers_ = std::max(0L, answers_due_ - after_fence);
+    settle_speculation(e);
     if (!status) return;
     paused_sent_ = status->state == "PAUSED";  // the turn sends PAUSE or RESUME if that is wrong
     machine_state(*status);
   }
 
+  // The newest RESEND number the resync heard at least twice, -1 when none.
+  long agreed_resend() const {
+    for (size_t i = resend_seen_.size(); i-- > 1;) {
+      for (size_t j = i; j-- > 0;) {
+        if (resend_seen_[j] == resend_seen_[i]) return resend_seen_[i];
+      }
+    }
+    return -1;
+  }
+
+  // At the fence, with `e` the number the firmware wants: this round's speculative lines from e
+  // on are in flight behind the fence and are not sent again; each one below e-1 is answered
+  // with a RESEND:e that only says it came before e (and e-1 with its OK again).
+  void settle_speculation(long e) {
+    stale_left_ = 0;
+    if (spec_from_ >= 0 && synced_) {
+      if (e >= spec_from_ && e < spec_end_) {
+        send_pos_ = spec_end_;
+        ack_since_ = spec_at_;
+      }
+      stale_resend_ = e;
+      stale_left_ = e < spec_from_ ? spec_end_ - spec_from_
+                                   : std::max(0L, std::min(spec_end_, e - 1) - spec_from_);
+    }
+    spec_from_ = spec_end_ = -1;
+  }
+
   void accept_to(long number) {
+    no_resend_rounds_ = 0;  // lines are taken: the rounds that fail fail on noise
+    // Each line taken widens the window again, by one per window's worth (additive increase).
+    if (number > accepted_) {
+      window_ = std::min(static_cast<double>(capacity_),
+                         window_ + static_cast<double>(number - accepted_) / window_);
+    }
     for (long n = told_ + 1; n <= number; ++n) {
       const LineLog::Entry& e = log_.at(n);
       if (e.kind == LineLog::Kind::kMove && o_.on_move) o_.on_move(e.move, MoveEvent::kAccepted);
     }
     told_ = std::max(told_, number);
     accepted_ = number;
+    send_pos_ = std::max(send_pos_, number + 1);  // a go-back went back too far
     ack_since_ = send_pos_ - 1 > accepted_ ? link_.now_s() : -1;
   }
 
@@ -494,9 +776,10 @@ class Streamer::Run {
   void begin_stop(Outcome outcome, const std::string& why) {
     result_.outcome = outcome;
     result_.message = why;
-    link_.write("STOP\n");
+    send("STOP\n");
     phase_ = Phase::kStopping;
     resyncing_ = false;
+    spec_from_ = spec_end_ = -1;
     stop_deadline_ = link_.now_s() + o_.stop_timeout_s;
   }
 
@@ -557,6 +840,25 @@ class Streamer::Run {
   bool unhomed_once_ = false;  // a STATUS said HOMED:0 on a homed machine; a second one is a reset
 
   double ack_since_ = -1;  // when the oldest unanswered line went out, -1 when none waits
+  // Lines sent once and not yet answered, with when: their OK times a round trip.
+  std::deque<std::pair<long, double>> first_sent_;
+  double partial_since_ = -1;  // since when a reply has waited for its line end
+  // The speculative lines of the resync under way ([from, end), -1 when none) and when they went.
+  static constexpr long kSpeculativeLines = 4;
+  long spec_from_ = -1, spec_end_ = -1;
+  double spec_at_ = 0;
+  bool round_timed_ = false;  // this round's fence is its own (no round before it timed out)
+  // Refusals of speculative lines still to come after a resync: RESEND:stale_resend_, that many.
+  long stale_resend_ = -1, stale_left_ = 0;
+  long answers_due_ = 0;       // final replies still to come for what was sent (an estimate: a lost
+                               // line end merges two lines into one reply)
+  long old_answers_ = 0;       // of those, the ones to lines sent before the last go-back
+  bool control_sent_ = false;  // a PAUSE or RESUME awaits its OK
+  double last_done_at_ = 0, done_gap_s_ = 0;  // when the last DONE came; their smoothed interval
+  // Lines sent ahead of their answers at most (besides the firmware's free slots).
+  static constexpr double kMinWindow = 2;
+  long capacity_ = 1;
+  double window_ = 1;
   double last_heard_ = 0, probe_at_ = -1;
   bool confirm_sent_ = false, confirmed_ = false;
   double confirm_at_ = 0;

@@ -23,7 +23,7 @@ void RttEstimator::sample(double rtt_s) {
 }
 
 void RttEstimator::backoff() {
-  if (backoffs_ < 30) ++backoffs_;
+  if (backoffs_ < kMaxBackoffs) ++backoffs_;
 }
 
 double RttEstimator::timeout_s() const {

@@ -17,7 +17,9 @@ constexpr size_t kMaxLineBytes = 64 * 1024;  // a line longer than this is noise
 }  // namespace
 
 Streamer::Streamer(Transport& transport, StreamOptions options)
-    : link_(transport), options_(std::move(options)) {}
+    : link_(transport),
+      options_(std::move(options)),
+      rtt_(options_.ack_timeout_floor_s, options_.ack_timeout_s) {}
 
 bool Streamer::next_line(double timeout_s, std::string& line) {
   for (int attempt = 0; attempt < 2; ++attempt) {
@@ -42,6 +44,7 @@ void Streamer::send(const std::string& line) {
 }
 
 std::vector<Message> Streamer::immediate(const std::string& command) {
+  const double sent_at = link_.now_s();
   send(command);
   std::vector<Message> before;
   const double deadline = link_.now_s() + options_.reply_timeout_s;
@@ -51,6 +54,9 @@ std::vector<Message> Streamer::immediate(const std::string& command) {
     Message m = parse_message(line);
     if (m.kind == Message::Kind::kOk || m.kind == Message::Kind::kErr) {
       pending_.pop_front();
+      // The first round trips measured (LIMITS at connect): a job's first resync need not wait
+      // the ceiling out when its probes come back damaged.
+      if (m.exact) rtt_.sample(link_.now_s() - sent_at);
       if (m.kind == Message::Kind::kErr)
         throw LinkError(trimmed(command) + " was refused: " + line);
       return before;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "link/protocol.h"
+#include "link/rtt_estimator.h"
 #include "link/transport.h"
 #include "machine/job.h"
 
@@ -34,9 +35,17 @@ struct StreamOptions {
   // carriage was where the firmware believed (StreamResult::home_check). Homing lifts the pen
   // first, so it is safe wherever the job ended.
   bool home_check = false;
-  int32_t pen_up_z = 0;           // Z target (steps) of the safe stop's pen lift
-  double ack_timeout_s = 1.0;     // a numbered line unanswered this long: find where it stands
-  double resync_timeout_s = 1.0;  // a resync's probes unanswered this long: probe again
+  int32_t pen_up_z = 0;  // Z target (steps) of the safe stop's pen lift
+  // A numbered line unanswered for the reply timeout: find where it stands. The timeout follows
+  // the round trip measured on the link (link/rtt_estimator.h: smoothed round trip plus four
+  // deviations), within these bounds: about the floor on a USB cable (a millisecond's round
+  // trip), more on a Bluetooth adapter, never longer than ack_timeout_s (before any round trip
+  // is measured, it is that). The floor is above a loaded computer's scheduling hiccups, which
+  // would otherwise time out answers that were merely late (harmless: a resync, but not free).
+  double ack_timeout_s = 1.0;
+  double ack_timeout_floor_s = 0.01;
+  double resync_timeout_s = 1.0;  // a resync's probes unanswered for the reply timeout, at most
+                                  // this: probe again
   int max_resyncs = 16;  // resyncs in a row that hear nothing, or no RESEND, before giving up
   std::vector<double> move_time_s;  // estimated time of each move (machine/job_time.h), for the ETA
   // Called once per event per move index of the job being run, each move's events in the order
@@ -83,7 +92,11 @@ struct StreamResult {
   size_t resyncs = 0;         // times the streamer asked the firmware where numbering stands
   size_t garbled = 0;         // replies that came damaged (not exactly a message) and were ignored
   size_t max_lines_kept = 0;  // most numbered lines held for resends at once (bounded by the queue)
-  HomeCheck home_check;       // with StreamOptions::home_check, on a job that finished
+  size_t go_backs = 0;        // times it sent again from a line the firmware asked for
+  size_t timeouts = 0;        // lines or resync probes that went unanswered for the reply timeout
+  size_t garbled_probes = 0;  // resyncs or STATUS probes started at once by a damaged reply
+  double reply_timeout_s = 0;  // the reply timeout at the end of the job (the RTT estimate's)
+  HomeCheck home_check;        // with StreamOptions::home_check, on a job that finished
 };
 
 // What the machine said when the streamer connected.
@@ -107,6 +120,8 @@ class Streamer {
   StreamResult run(const machine::Job& job, const ProgressFn& progress,
                    const std::atomic<bool>* cancel = nullptr);
   const MachineInfo& info() const { return info_; }
+  // The round trips measured on this connection (kept from job to job).
+  const RttEstimator& rtt() const { return rtt_; }
   // Per-job settings (homing, the ETA's move times) may change between runs on one connection.
   StreamOptions& options() { return options_; }
   // Feed hold from any thread: a running job sends PAUSE (the machine brakes to rest mid-path) or
@@ -133,6 +148,7 @@ class Streamer {
   std::string buffer_;
   std::deque<std::string> pending_;  // plain lines sent, waiting for their reply, in order
   std::atomic<bool> pause_wanted_{false};
+  RttEstimator rtt_;
 };
 
 }  // namespace penscript::link

@@ -160,6 +160,7 @@ class FakeFirmware : public link::Transport {
   }
 
   void handle(std::string line) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) return;  // no reply, as firmware/core
     long number = -1;
     if (!open_envelope(line, number)) return;
     received.push_back(line);

@@ -53,7 +53,7 @@ TEST(RttEstimator, TheTimeoutNeverGoesAboveTheCeiling) {
   EXPECT_DOUBLE_EQ(r.timeout_s(), 1.0);
 }
 
-TEST(RttEstimator, EachTimeoutDoublesTheNextUntilAFreshSample) {
+TEST(RttEstimator, ATimeoutDoublesTheNextTwiceAtMostUntilAFreshSample) {
   RttEstimator r(0.02, 1.0);
   for (int i = 0; i < 100; ++i) r.sample(0.0001);
   r.backoff();
@@ -61,7 +61,11 @@ TEST(RttEstimator, EachTimeoutDoublesTheNextUntilAFreshSample) {
   r.backoff();
   EXPECT_DOUBLE_EQ(r.timeout_s(), 0.08);
   for (int i = 0; i < 10; ++i) r.backoff();
-  EXPECT_DOUBLE_EQ(r.timeout_s(), 1.0);  // capped
+  EXPECT_DOUBLE_EQ(r.timeout_s(), 0.08);  // four times at most
+  RttEstimator slow(0.02, 1.0);
+  slow.sample(0.3);
+  for (int i = 0; i < 10; ++i) slow.backoff();
+  EXPECT_DOUBLE_EQ(slow.timeout_s(), 1.0);  // and never above the ceiling
   r.sample(0.0001);
   EXPECT_DOUBLE_EQ(r.timeout_s(), 0.02);
 }
