@@ -40,10 +40,12 @@ struct StreamOptions {
   // the round trip measured on the link (link/rtt_estimator.h: smoothed round trip plus four
   // deviations), within these bounds: about the floor on a USB cable (a millisecond's round
   // trip), more on a Bluetooth adapter, never longer than ack_timeout_s (before any round trip
-  // is measured, it is that). The floor is above a loaded computer's scheduling hiccups, which
-  // would otherwise time out answers that were merely late (harmless: a resync, but not free).
+  // is measured, it is that). The floor keeps most of a loaded computer's scheduling hiccups
+  // from timing out answers that were merely late (harmless: a resync that keeps the firmware
+  // fed, but bytes on the line); 5 ms against 10 ms took a fifth off a job at 1 % of each fault
+  // (docs/benchmarks.md) and changed nothing at 0.1 % or fault-free.
   double ack_timeout_s = 1.0;
-  double ack_timeout_floor_s = 0.01;
+  double ack_timeout_floor_s = 0.005;
   double resync_timeout_s = 1.0;  // a resync's probes unanswered for the reply timeout, at most
                                   // this: probe again
   int max_resyncs = 16;  // resyncs in a row that hear nothing, or no RESEND, before giving up

@@ -135,7 +135,7 @@ TEST(Recovery, ADamagedAnswerToTheLastLineIsProbedAtOnce) {
 
 TEST(Recovery, ALostLineEndCostsTheMeasuredRoundTripNotTheCeiling) {
   // The last line loses its line end, so the firmware never answers it and no later line comes to
-  // finish it: only the reply timeout finds it. At a 4 ms round trip it is the 10 ms floor.
+  // finish it: only the reply timeout finds it. At a 4 ms round trip it is the 5 ms floor.
   link::StreamOptions o;
   o.ack_timeout_s = o.resync_timeout_s = 10;
   FakeFirmware clean_fw = firmware(8, 0.002);
