@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <fstream>
+#include <iterator>
 
 #include "corpus.h"
 
@@ -58,6 +59,10 @@ std::vector<std::string> load_words(const std::string& path) {
   }
   if (words.size() < 100) throw CorpusError(path + ": fewer than 100 usable words");
   return words;
+}
+
+std::vector<std::string> TextGenerator::fixed_texts() {
+  return {std::begin(kPangrams), std::end(kPangrams)};
 }
 
 TextGenerator::TextGenerator(std::vector<std::string> words) : words_(std::move(words)) {

@@ -19,6 +19,9 @@ class TextGenerator {
   // One line of about `target_chars` characters (at least 1), printable ASCII, no leading or
   // trailing space.
   std::string line(font::Rng& rng, size_t target_chars) const;
+  // The whole sentences the generator writes as they are (its pangrams), for benchmarks that must
+  // evaluate on texts the network never saw.
+  static std::vector<std::string> fixed_texts();
 
  private:
   std::string word(font::Rng& rng) const;
