@@ -1,6 +1,6 @@
 # Benchmarks (issue 9): precision, speed, synthesis, job shaping and backlash on the virtual
 # machine, for `penscript bench`. bench/legibility and bench/rnn belong to the font and network work.
-foreach(sub legibility rnn style)
+foreach(sub legibility rnn style humanlike)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

@@ -1,0 +1,281 @@
+// Human-likeness and legibility of the handwriting sources side by side (issue 19, "Measured
+// honestly"): network model files, the font engine, and the UNIPEN corpus's test writers.
+//   humanlike_bench [--models [LABEL=]FILE,...] [--corpus DIR] [--lines N] [--seed S] [--out DIR]
+//                   [--biases 0.25,0.75,1.5] [--bias B] [--style S] [--sentences FILE]
+//                   [--figures DIR] [--no-ocr]
+// What each number means: docs/benchmarks.md, "Human-likeness".
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "compare.h"
+#include "eval_set.h"
+#include "figure.h"
+#include "line_features.h"
+#include "lines.h"
+#include "ocr.h"
+#include "report.h"
+#include "sentences.h"
+#include "sources.h"
+#include "synth/corpus/text_gen.h"
+
+namespace {
+
+using namespace humanlike;
+using nlohmann::json;
+
+struct Args {
+  std::vector<std::string> models;
+  std::string corpus = "out/unipen-corpus", out = "/tmp/humanlike-bench", figures, style;
+  std::string sentences = HUMANLIKE_SENTENCES;
+  size_t lines = 60;
+  uint64_t seed = 1;
+  std::vector<double> biases = {0.25, 0.75, 1.5};
+  double bias = 0.75;  // the human-likeness lines' bias (the engines' default)
+  bool ocr = true;
+};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+Args parse(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string k = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(k + " needs a value");
+      return argv[++i];
+    };
+    if (k == "--models")
+      a.models = split(next());
+    else if (k == "--corpus")
+      a.corpus = next();
+    else if (k == "--lines")
+      a.lines = std::stoul(next());
+    else if (k == "--seed")
+      a.seed = std::stoull(next());
+    else if (k == "--out")
+      a.out = next();
+    else if (k == "--figures")
+      a.figures = next();
+    else if (k == "--style")
+      a.style = next();
+    else if (k == "--sentences")
+      a.sentences = next();
+    else if (k == "--bias")
+      a.bias = std::stod(next());
+    else if (k == "--no-ocr")
+      a.ocr = false;
+    else if (k == "--biases") {
+      a.biases.clear();
+      for (const std::string& b : split(next())) a.biases.push_back(std::stod(b));
+    } else {
+      throw std::invalid_argument("unknown option " + k);
+    }
+  }
+  if (a.models.empty()) throw std::invalid_argument("--models FILE[,FILE] is required");
+  return a;
+}
+
+std::vector<Features> features_of(const std::vector<Line>& lines, double xh) {
+  std::vector<Features> out;
+  for (const Line& l : lines) out.push_back(line_features(l.ink, xh));
+  return out;
+}
+
+// Every text the networks could have learned from or been tuned on.
+std::vector<std::string> known_texts(const std::string& corpus) {
+  std::vector<std::string> texts = synth::corpus::TextGenerator::fixed_texts();
+  texts.insert(texts.end(), legibility::kSentences.begin(), legibility::kSentences.end());
+  for (const char* part : {"train", "valid", "test"})
+    for (const auto& r : synth::corpus::read_corpus(corpus + "/" + part + ".jsonl"))
+      texts.push_back(r.text);
+  return texts;
+}
+
+// Tesseract's CER over `lines` of `texts`, each rendered as bench/legibility renders every line.
+double cer(const std::vector<ink::Ink>& lines, const std::vector<std::string>& texts, double xh,
+           const std::string& dir, const std::string& tag) {
+  legibility::CerTally tally;
+  for (size_t i = 0; i < lines.size(); ++i)
+    tally.add(texts[i], legibility::ocr(lines[i], xh, dir, tag + "-" + std::to_string(i)));
+  return tally.percent();
+}
+
+double cpu_seconds() {
+  return double(std::clock()) / CLOCKS_PER_SEC;
+}
+
+json quartiles_json(const std::array<Quartiles, kFeatures>& q) {
+  json j;
+  for (size_t k = 0; k < kFeatures; ++k)
+    j[kFeatureNames[k]] = q[k].n ? json{q[k].q1, q[k].median, q[k].q3} : json(nullptr);
+  return j;
+}
+
+json separation_json(const Separation& s) {
+  return {{"accuracy", s.accuracy}, {"low", s.low}, {"high", s.high}, {"features", s.features}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  setenv("OMP_THREAD_LIMIT", "1", 0);  // tesseract's threads only contend on a busy machine
+  try {
+    const Args a = parse(argc, argv);
+    ::mkdir(a.out.c_str(), 0755);
+    const synth::corpus::Meta meta = synth::corpus::read_meta(a.corpus + "/meta.json");
+    const double xh = meta.x_height_mm > 0 ? meta.x_height_mm : 2.5;
+    json report = {{"seed", a.seed},
+                   {"corpus", a.corpus},
+                   {"x_height_mm", xh},
+                   {"bias", a.bias},
+                   {"style", a.style.empty() ? "(engine default)" : a.style}};
+
+    // The evaluation sentences must be new to every network: refuse to measure otherwise.
+    const std::vector<std::string> sentences = read_sentences(a.sentences);
+    const std::vector<std::string> seen = seen_in(sentences, known_texts(a.corpus));
+    if (!seen.empty()) {
+      for (const std::string& s : seen) std::cerr << "already in a training text: " << s << "\n";
+      return 1;
+    }
+    std::cout << sentences.size() << " evaluation sentences, none in the corpus's "
+              << "texts, "
+              << "the generator's fixed texts or the tuning sentences\n";
+
+    std::vector<Source> sources;
+    for (size_t i = 0; i < a.models.size(); ++i)
+      sources.push_back(network_source(a.models[i], i, a.style));
+    sources.push_back(font_source());
+    for (const Source& s : sources)
+      if (!s.model.empty())
+        std::cout << s.name << ": " << s.model << ", step " << s.step << ", valid " << s.valid_nats
+                  << " nats/point\n";
+
+    // People: the test writers' lines that every source can write, up to 64 characters (what the
+    // networks were trained on).
+    const auto writable = [&](const std::string& text) {
+      for (const Source& s : sources)
+        if (!s.engine->unsupported(text).empty()) return false;
+      return true;
+    };
+    const std::vector<Line> people =
+        pick_lines(synth::corpus::read_corpus(a.corpus + "/test.jsonl"), a.lines, 64,
+                   meta.rate_hz > 0 ? meta.rate_hz : 40, a.seed, writable);
+    std::vector<int> writers;
+    for (const Line& l : people) writers.push_back(l.writer);
+    const std::vector<Features> people_f = features_of(people, xh);
+    report["lines"] = people.size();
+
+    // 1. Human-likeness.
+    synth::Options o;
+    o.x_height_mm = xh;
+    o.bias = a.bias;
+    o.style = a.style;
+    std::vector<std::vector<Line>> generated;
+    json likeness = {{"people", {{"quartiles", quartiles_json(feature_quartiles(people_f))}}}};
+    const Separation base = halves(people_f, writers, 20, 5, a.seed);
+    const Separation base_lines = halves(people_f, writers, 20, 5, a.seed, false);
+    likeness["people"]["halves_by_writer"] = separation_json(base);
+    likeness["people"]["halves_by_line"] = separation_json(base_lines);
+    for (Source& s : sources) {
+      synth::Options so = o;
+      if (s.model.empty()) so.style = "";  // the font engine's own default writer per seed
+      generated.push_back(write_like(*s.engine, people, so, a.seed));
+      const std::vector<Features> f = features_of(generated.back(), xh);
+      likeness[s.name] = {
+          {"quartiles", quartiles_json(feature_quartiles(f))},
+          {"told_apart", separation_json(tell_apart(people_f, f, writers, 5, a.seed))}};
+    }
+    report["humanlike"] = likeness;
+
+    // 2. Legibility and speed: the evaluation sentences at each bias, one thread.
+    json legible;
+    for (Source& s : sources) {
+      json row;
+      for (double b : a.biases) {
+        synth::Options so = o;
+        so.bias = b;
+        so.seed = a.seed;
+        if (s.model.empty()) so.style = "";
+        const auto wall0 = std::chrono::steady_clock::now();
+        const double cpu0 = cpu_seconds();
+        const std::vector<ink::Ink> ink = s.engine->write_lines(sentences, so);
+        const double cpu = cpu_seconds() - cpu0;
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        size_t chars = 0;
+        for (const std::string& t : sentences) chars += t.size();
+        std::ostringstream key;
+        key << b;
+        json entry = {{"ms_per_char_wall", 1000 * wall / double(chars)},
+                      {"ms_per_char_cpu", 1000 * cpu / double(chars)}};
+        if (a.ocr) entry["cer_percent"] = cer(ink, sentences, xh, a.out, s.name + "-" + key.str());
+        if (s.sampler) {
+          const Runaway r = count_runaway(s, sentences, b, a.seed);
+          entry["runaway"] = r.runaway;
+          entry["retried"] = r.retried;
+          entry["runaway_of"] = r.lines;
+        }
+        row[key.str()] = entry;
+      }
+      legible[s.name] = row;
+    }
+    if (a.ocr) {
+      std::vector<ink::Ink> ink;
+      std::vector<std::string> texts;
+      for (const Line& l : people) ink.push_back(l.ink), texts.push_back(l.ink.text);
+      legible["people"] = {{"cer_percent", cer(ink, texts, xh, a.out, "people")},
+                           {"lines", people.size()}};
+    }
+    report["legibility"] = legible;
+
+    // 3. The picture: the first picked line of words (20 to 45 characters, mostly letters: some
+    // test lines are rows of symbols), by its writer and each source.
+    if (!a.figures.empty() && !people.empty()) {
+      const auto wordy = [](const std::string& t) {
+        const auto letters = std::count_if(
+            t.begin(), t.end(), [](unsigned char c) { return std::isalpha(c) || c == ' '; });
+        return t.size() >= 20 && t.size() <= 45 && double(letters) >= 0.9 * double(t.size());
+      };
+      size_t pick = 0;
+      for (size_t i = 0; i < people.size(); ++i)
+        if (wordy(people[i].ink.text)) {
+          pick = i;
+          break;
+        }
+      std::vector<ink::Ink> rows = {people[pick].ink};
+      std::vector<std::string> labels = {"a test writer (UNIPEN writer " +
+                                         std::to_string(people[pick].writer) + ")"};
+      for (size_t k = 0; k < sources.size(); ++k) {
+        rows.push_back(generated[k][pick].ink);
+        labels.push_back(sources[k].name);
+      }
+      save_rows(rows, labels, xh, a.figures + "/humanlike-lines.svg");
+      report["figure"] = a.figures + "/humanlike-lines.svg";
+    }
+
+    std::ofstream(a.out + "/humanlike.json") << report.dump(2) << "\n";
+    std::vector<std::string> names;
+    for (const Source& s : sources) names.push_back(s.name);
+    print_tables(std::cout, report, names);
+    std::cout << "\nJSON: " << a.out << "/humanlike.json\n";
+  } catch (const std::exception& e) {
+    std::cerr << "humanlike_bench: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
