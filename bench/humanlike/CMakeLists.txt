@@ -15,7 +15,7 @@ if(TARGET penscript_rnn AND TARGET penscript_synth AND TARGET style_measure
     PRIVATE HUMANLIKE_SENTENCES="${CMAKE_CURRENT_SOURCE_DIR}/eval_sentences.txt")
   if(BUILD_TESTING)
     penscript_test(humanlike_tests SOURCES tests/line_features_test.cpp tests/classifier_test.cpp
-                                           tests/eval_set_test.cpp
+                                           tests/eval_set_test.cpp tests/compare_test.cpp
                    LIBS humanlike_measure)
   endif()
 endif()
