@@ -9,8 +9,8 @@ namespace humanlike {
 
 void save_rows(const std::vector<ink::Ink>& rows, const std::vector<std::string>& labels,
                double x_height_mm, const std::string& path) {
-  // Five x-heights apart: room for ascenders, descenders and a label between the lines.
-  const double pitch = 5 * x_height_mm;
+  // Six x-heights apart: room for descenders, a label, and a script capital's 2.5 x-heights.
+  const double pitch = 6 * x_height_mm;
   std::vector<ink::Ink> placed = rows;
   std::vector<ink::SvgLayer> layers;
   for (size_t i = 0; i < placed.size(); ++i) ink::translate(placed[i], 0, double(i + 1) * pitch);
@@ -22,7 +22,7 @@ void save_rows(const std::vector<ink::Ink>& rows, const std::vector<std::string>
   // The labels sit in the ink's own millimetre frame (the SVG's viewBox), above each line.
   std::ostringstream text;
   for (size_t i = 0; i < labels.size() && i < placed.size(); ++i)
-    text << "<text x=\"0\" y=\"" << double(i + 1) * pitch - 2.3 * x_height_mm
+    text << "<text x=\"0\" y=\"" << double(i + 1) * pitch - 3.0 * x_height_mm
          << "\" font-family=\"sans-serif\" font-size=\"" << 0.6 * x_height_mm
          << "\" fill=\"#a0301e\">" << labels[i] << "</text>";
   const size_t end = svg.rfind("</svg>");
