@@ -130,6 +130,103 @@ json separation_json(const Separation& s) {
   return {{"accuracy", s.accuracy}, {"low", s.low}, {"high", s.high}, {"features", s.features}};
 }
 
+// 1. Human-likeness: each source's lines of the people's texts, their features' quartiles and
+// how often the classifier tells them from people's; the people's halves as the baseline.
+json measure_likeness(const std::vector<Line>& people, std::vector<Source>& sources,
+                      const synth::Options& o, uint64_t seed,
+                      std::vector<std::vector<Line>>& generated) {
+  std::vector<int> writers;
+  for (const Line& l : people) writers.push_back(l.writer);
+  const std::vector<Features> people_f = features_of(people, o.x_height_mm);
+  json likeness = {{"people", {{"quartiles", quartiles_json(feature_quartiles(people_f))}}}};
+  likeness["people"]["halves_by_writer"] = separation_json(halves(people_f, writers, 20, 5, seed));
+  likeness["people"]["halves_by_line"] =
+      separation_json(halves(people_f, writers, 20, 5, seed, false));
+  for (Source& s : sources) {
+    synth::Options so = o;
+    if (s.model.empty()) so.style = "";  // the font engine's own default writer per seed
+    generated.push_back(write_like(*s.engine, people, so, seed));
+    const std::vector<Features> f = features_of(generated.back(), o.x_height_mm);
+    likeness[s.name] = {{"quartiles", quartiles_json(feature_quartiles(f))},
+                        {"told_apart", separation_json(tell_apart(people_f, f, writers, 5, seed))}};
+  }
+  return likeness;
+}
+
+// 2. Legibility and speed: the evaluation sentences at each bias on one thread, their CER, the
+// runaway share, ms per character; the people's own lines' CER as the ceiling.
+json measure_legibility(std::vector<Source>& sources, const std::vector<std::string>& sentences,
+                        const std::vector<Line>& people, const Args& a, const synth::Options& o) {
+  size_t chars = 0;
+  for (const std::string& t : sentences) chars += t.size();
+  json legible;
+  for (Source& s : sources) {
+    json row;
+    for (double b : a.biases) {
+      synth::Options so = o;
+      so.bias = b;
+      so.seed = a.seed;
+      if (s.model.empty()) so.style = "";
+      const auto wall0 = std::chrono::steady_clock::now();
+      const double cpu0 = cpu_seconds();
+      const std::vector<ink::Ink> ink = s.engine->write_lines(sentences, so);
+      const double cpu = cpu_seconds() - cpu0;
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      std::ostringstream key;
+      key << b;
+      json entry = {{"ms_per_char_wall", 1000 * wall / double(chars)},
+                    {"ms_per_char_cpu", 1000 * cpu / double(chars)}};
+      if (a.ocr)
+        entry["cer_percent"] = cer(ink, sentences, o.x_height_mm, a.out, s.name + "-" + key.str());
+      if (s.sampler) {
+        const Runaway r = count_runaway(s, sentences, b, a.seed);
+        entry["runaway"] = r.runaway;
+        entry["retried"] = r.retried;
+        entry["runaway_of"] = r.lines;
+      }
+      row[key.str()] = entry;
+    }
+    legible[s.name] = row;
+  }
+  if (a.ocr) {
+    std::vector<ink::Ink> ink;
+    std::vector<std::string> texts;
+    for (const Line& l : people) ink.push_back(l.ink), texts.push_back(l.ink.text);
+    legible["people"] = {{"cer_percent", cer(ink, texts, o.x_height_mm, a.out, "people")},
+                         {"lines", people.size()}};
+  }
+  return legible;
+}
+
+// 3. The picture: the first picked line of words (20 to 45 characters, mostly letters: some test
+// lines are rows of symbols), by its writer and each source. Returns the SVG's path.
+std::string save_picture(const std::vector<Line>& people, const std::vector<Source>& sources,
+                         const std::vector<std::vector<Line>>& generated, double xh,
+                         const std::string& dir) {
+  const auto wordy = [](const std::string& t) {
+    const auto letters = std::count_if(t.begin(), t.end(),
+                                       [](unsigned char c) { return std::isalpha(c) || c == ' '; });
+    return t.size() >= 20 && t.size() <= 45 && double(letters) >= 0.9 * double(t.size());
+  };
+  size_t pick = 0;
+  for (size_t i = 0; i < people.size(); ++i)
+    if (wordy(people[i].ink.text)) {
+      pick = i;
+      break;
+    }
+  std::vector<ink::Ink> rows = {people[pick].ink};
+  std::vector<std::string> labels = {"a test writer (UNIPEN writer " +
+                                     std::to_string(people[pick].writer) + ")"};
+  for (size_t k = 0; k < sources.size(); ++k) {
+    rows.push_back(generated[k][pick].ink);
+    labels.push_back(sources[k].name);
+  }
+  const std::string path = dir + "/humanlike-lines.svg";
+  save_rows(rows, labels, xh, path);
+  return path;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -152,9 +249,9 @@ int main(int argc, char** argv) {
       for (const std::string& s : seen) std::cerr << "already in a training text: " << s << "\n";
       return 1;
     }
-    std::cout << sentences.size() << " evaluation sentences, none in the corpus's "
-              << "texts, "
-              << "the generator's fixed texts or the tuning sentences\n";
+    std::cout << sentences.size()
+              << " evaluation sentences, none in the corpus's texts, the "
+                 "generator's fixed texts or the tuning sentences\n";
 
     std::vector<Source> sources;
     for (size_t i = 0; i < a.models.size(); ++i)
@@ -175,98 +272,20 @@ int main(int argc, char** argv) {
     const std::vector<Line> people =
         pick_lines(synth::corpus::read_corpus(a.corpus + "/test.jsonl"), a.lines, 64,
                    meta.rate_hz > 0 ? meta.rate_hz : 40, a.seed, writable);
-    std::vector<int> writers;
-    for (const Line& l : people) writers.push_back(l.writer);
-    const std::vector<Features> people_f = features_of(people, xh);
     report["lines"] = people.size();
 
-    // 1. Human-likeness.
     synth::Options o;
     o.x_height_mm = xh;
     o.bias = a.bias;
     o.style = a.style;
     std::vector<std::vector<Line>> generated;
-    json likeness = {{"people", {{"quartiles", quartiles_json(feature_quartiles(people_f))}}}};
-    const Separation base = halves(people_f, writers, 20, 5, a.seed);
-    const Separation base_lines = halves(people_f, writers, 20, 5, a.seed, false);
-    likeness["people"]["halves_by_writer"] = separation_json(base);
-    likeness["people"]["halves_by_line"] = separation_json(base_lines);
-    for (Source& s : sources) {
-      synth::Options so = o;
-      if (s.model.empty()) so.style = "";  // the font engine's own default writer per seed
-      generated.push_back(write_like(*s.engine, people, so, a.seed));
-      const std::vector<Features> f = features_of(generated.back(), xh);
-      likeness[s.name] = {
-          {"quartiles", quartiles_json(feature_quartiles(f))},
-          {"told_apart", separation_json(tell_apart(people_f, f, writers, 5, a.seed))}};
-    }
-    report["humanlike"] = likeness;
-
-    // 2. Legibility and speed: the evaluation sentences at each bias, one thread.
-    json legible;
-    for (Source& s : sources) {
-      json row;
-      for (double b : a.biases) {
-        synth::Options so = o;
-        so.bias = b;
-        so.seed = a.seed;
-        if (s.model.empty()) so.style = "";
-        const auto wall0 = std::chrono::steady_clock::now();
-        const double cpu0 = cpu_seconds();
-        const std::vector<ink::Ink> ink = s.engine->write_lines(sentences, so);
-        const double cpu = cpu_seconds() - cpu0;
-        const double wall =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-        size_t chars = 0;
-        for (const std::string& t : sentences) chars += t.size();
-        std::ostringstream key;
-        key << b;
-        json entry = {{"ms_per_char_wall", 1000 * wall / double(chars)},
-                      {"ms_per_char_cpu", 1000 * cpu / double(chars)}};
-        if (a.ocr) entry["cer_percent"] = cer(ink, sentences, xh, a.out, s.name + "-" + key.str());
-        if (s.sampler) {
-          const Runaway r = count_runaway(s, sentences, b, a.seed);
-          entry["runaway"] = r.runaway;
-          entry["retried"] = r.retried;
-          entry["runaway_of"] = r.lines;
-        }
-        row[key.str()] = entry;
-      }
-      legible[s.name] = row;
-    }
-    if (a.ocr) {
-      std::vector<ink::Ink> ink;
-      std::vector<std::string> texts;
-      for (const Line& l : people) ink.push_back(l.ink), texts.push_back(l.ink.text);
-      legible["people"] = {{"cer_percent", cer(ink, texts, xh, a.out, "people")},
-                           {"lines", people.size()}};
-    }
-    report["legibility"] = legible;
-
-    // 3. The picture: the first picked line of words (20 to 45 characters, mostly letters: some
-    // test lines are rows of symbols), by its writer and each source.
-    if (!a.figures.empty() && !people.empty()) {
-      const auto wordy = [](const std::string& t) {
-        const auto letters = std::count_if(
-            t.begin(), t.end(), [](unsigned char c) { return std::isalpha(c) || c == ' '; });
-        return t.size() >= 20 && t.size() <= 45 && double(letters) >= 0.9 * double(t.size());
-      };
-      size_t pick = 0;
-      for (size_t i = 0; i < people.size(); ++i)
-        if (wordy(people[i].ink.text)) {
-          pick = i;
-          break;
-        }
-      std::vector<ink::Ink> rows = {people[pick].ink};
-      std::vector<std::string> labels = {"a test writer (UNIPEN writer " +
-                                         std::to_string(people[pick].writer) + ")"};
-      for (size_t k = 0; k < sources.size(); ++k) {
-        rows.push_back(generated[k][pick].ink);
-        labels.push_back(sources[k].name);
-      }
-      save_rows(rows, labels, xh, a.figures + "/humanlike-lines.svg");
-      report["figure"] = a.figures + "/humanlike-lines.svg";
-    }
+    report["humanlike"] = measure_likeness(people, sources, o, a.seed, generated);
+    report["legibility"] = measure_legibility(sources, sentences, people, a, o);
+    if (!a.figures.empty() && !people.empty())
+      report["figure"] = save_picture(people, sources, generated, xh, a.figures);
+    for (const Source& s : sources)
+      report["sources"].push_back(
+          {{"name", s.name}, {"model", s.model}, {"step", s.step}, {"valid_nats", s.valid_nats}});
 
     std::ofstream(a.out + "/humanlike.json") << report.dump(2) << "\n";
     std::vector<std::string> names;
