@@ -6,6 +6,17 @@
 #include "ocr.h"
 
 namespace humanlike {
+namespace {
+
+// A label as SVG text: a source named "a&b" or "<x>" must not break the file.
+std::string escaped(const std::string& s) {
+  std::string out;
+  for (char c : s)
+    out += c == '&' ? "&amp;" : c == '<' ? "&lt;" : c == '>' ? "&gt;" : std::string(1, c);
+  return out;
+}
+
+}  // namespace
 
 void save_rows(const std::vector<ink::Ink>& rows, const std::vector<std::string>& labels,
                double x_height_mm, const std::string& path) {
@@ -24,7 +35,7 @@ void save_rows(const std::vector<ink::Ink>& rows, const std::vector<std::string>
   for (size_t i = 0; i < labels.size() && i < placed.size(); ++i)
     text << "<text x=\"0\" y=\"" << double(i + 1) * pitch - 3.0 * x_height_mm
          << "\" font-family=\"sans-serif\" font-size=\"" << 0.6 * x_height_mm
-         << "\" fill=\"#a0301e\">" << labels[i] << "</text>";
+         << "\" fill=\"#a0301e\">" << escaped(labels[i]) << "</text>";
   const size_t end = svg.rfind("</svg>");
   if (end != std::string::npos) svg.insert(end, text.str());
   ink::save_svg(svg, path);
