@@ -1,9 +1,9 @@
 #include "sources.h"
 
 #include "synth/rnn/model_file.h"
+#include "synth/rnn/resampling.h"
 #include "synth/rnn/rnn_engine.h"
 #include "synth/rnn/style.h"
-#include "synth/rnn/style_file.h"
 
 namespace humanlike {
 
@@ -18,7 +18,7 @@ Source network_source(const std::string& spec, size_t index, const std::string& 
   s.valid_nats = training.value("valid_nats_per_point", 0.0);
   s.engine = synth::rnn::make_rnn_engine(s.model, 1);
   s.sampler = std::make_unique<synth::rnn::Sampler>(file, s.model);
-  s.priming = synth::rnn::load_style(style, s.sampler->info(), synth::rnn::model_spacing(file));
+  s.priming = synth::rnn::load_style(style, s.sampler->info(), synth::rnn::model_resampling(file));
   return s;
 }
 
