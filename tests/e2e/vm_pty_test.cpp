@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "ink/ink_json.h"
+#include "line_reader.h"
 #include "link/posix_io.h"
 #include "machine/profile.h"
 
@@ -84,25 +85,7 @@ class Port {
     ASSERT_EQ(::write(fd_, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
   }
   // The next line, waiting up to timeout_s of wall time; "" if none.
-  std::string next(double timeout_s = 15) {
-    const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
-    while (Clock::now() < end) {
-      size_t nl = buf_.find('\n');
-      if (nl != std::string::npos) {
-        std::string line = buf_.substr(0, nl);
-        buf_.erase(0, nl + 1);
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        return line;
-      }
-      pollfd p{fd_, POLLIN, 0};
-      if (::poll(&p, 1, 20) > 0 && (p.revents & POLLIN)) {
-        char chunk[1024];
-        const ssize_t n = ::read(fd_, chunk, sizeof chunk);
-        if (n > 0) buf_.append(chunk, static_cast<size_t>(n));
-      }
-    }
-    return "";
-  }
+  std::string next(double timeout_s = 15) { return e2e::read_line(fd_, timeout_s, buf_); }
 
  private:
   int fd_;

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "line_reader.h"
 #include "link/posix_io.h"
 
 extern char** environ;
@@ -40,26 +41,7 @@ struct VmProcess {
   }
 };
 
-// Reads fd up to a line end within timeout_s; the line without it, or "".
-std::string read_line(int fd, double timeout_s, std::string& buf) {
-  const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
-  while (Clock::now() < end) {
-    const size_t nl = buf.find('\n');
-    if (nl != std::string::npos) {
-      std::string line = buf.substr(0, nl);
-      buf.erase(0, nl + 1);
-      if (!line.empty() && line.back() == '\r') line.pop_back();
-      return line;
-    }
-    pollfd p{fd, POLLIN, 0};
-    if (::poll(&p, 1, 20) > 0 && (p.revents & POLLIN)) {
-      char chunk[512];
-      const ssize_t n = ::read(fd, chunk, sizeof chunk);
-      if (n > 0) buf.append(chunk, static_cast<size_t>(n));
-    }
-  }
-  return "";
-}
+using e2e::read_line;
 
 // The machine's settings as CONFIG lists them, asked over the pseudo-terminal as a person would.
 std::vector<std::string> listing(const std::string& pty) {

@@ -145,6 +145,8 @@ const char* drop_name(Drop d) {
       return "no ink";
     case Drop::NoRate:
       return "no sampling rate";
+    case Drop::NoPenLifts:
+      return "no pen lifts";
     case Drop::TooSparse:
       return "sampling too sparse";
     case Drop::StrayPoints:
@@ -202,6 +204,10 @@ CleanLine clean_line(const std::vector<Component>& strokes, const std::string& l
   if (out.text.size() < o.min_chars) return drop(Drop::TooShort);
   out.ink.text = out.text;
   if (Drop d = timed_ink(strokes, y_up, o, out.ink); d != Drop::Kept) return drop(d);
+  // People lift the pen at least between words; a whole line in one stroke is a tablet that
+  // recorded the pen in the air as ink (site atu: one block per page, the lifts drawn as lines).
+  // It also drops the rare word really written in one stroke (10 of site hpp's and hpb's).
+  if (out.ink.strokes.size() == 1) return drop(Drop::NoPenLifts);
 
   // Several lines fool the scale estimate below (it takes them for one tall line): find them first.
   if (has_line_return(out.ink)) return drop(Drop::NotOneLine);

@@ -21,13 +21,14 @@ enum class Drop {
   TooShort,      // fewer characters than a line (a single letter, a short word)
   NoInk,         // no pen-down samples in the range
   NoRate,        // the site gives no sampling rate and no time stamps
+  NoPenLifts,    // a whole line in one stroke: the tablet recorded the pen in the air as ink
   TooSparse,     // sampled too slowly to follow the pen
   StrayPoints,   // a stroke far from all the others
   NotOneLine,    // several lines (a list of names in a column, a paragraph)
   TooWide,       // far more ink than the text needs: other ink under this range
   TooNarrow,     // far less ink than the text needs: a misnumbered range
 };
-constexpr int kDropReasons = 11;
+constexpr int kDropReasons = 12;
 const char* drop_name(Drop d);  // "kept", "label BAD", ...
 
 struct LineOptions {

@@ -171,13 +171,22 @@ TEST(UnipenReader, TimeColumnIsRead) {
 
 namespace {
 
+// The loops as strokes of three characters each, the pen lifted between them.
 std::vector<Component> line_strokes(int chars, bool y_up, double rate = 100) {
   Component c;
   c.settings.x_points_per_mm = c.settings.y_points_per_mm = 10;
   c.settings.points_per_second = rate;
+  std::vector<Component> out;
   std::istringstream in(loops(chars, 25, y_up));
-  for (double x, y; in >> x >> y;) c.xy.push_back({x, y});
-  return {c};
+  for (double x, y; in >> x >> y;) {
+    c.xy.push_back({x, y});
+    if (c.xy.size() == 3 * 24) {
+      out.push_back(c);
+      c.xy.clear();
+    }
+  }
+  if (!c.xy.empty()) out.push_back(c);
+  return out;
 }
 
 }  // namespace
@@ -188,8 +197,9 @@ TEST(UnipenCleaning, KeepsALineNormalisedAndResampledInTime) {
   const auto strokes = line_strokes(12, /*y_up=*/false);
   CleanLine line = clean_line(strokes, "abcdef ghijk", "OK", false, o);
   ASSERT_EQ(line.drop, Drop::Kept) << drop_name(line.drop);
-  // 12 characters of 24 samples at 100 Hz are 2.87 s; at 50 Hz about 144 points.
-  EXPECT_NEAR(double(line.record.points.size()), 144, 3);
+  // Four strokes of 72 samples at 100 Hz (0.71 s each); at 50 Hz 37 points a stroke, its last
+  // point kept.
+  EXPECT_NEAR(double(line.record.points.size()), 4 * 37, 2);
   EXPECT_EQ(line.record.points.back()[2], 1.0f);
   // Baseline at 0, y down: the loops rise to negative y.
   float min_y = 0;
@@ -205,6 +215,12 @@ TEST(UnipenCleaning, EachRuleDropsWithItsReason) {
   LineOptions o;
   const auto good = line_strokes(12, false);
   EXPECT_EQ(clean_line(good, "abcdef ghijk", "BAD", false, o).drop, Drop::LabelBad);
+  auto one_stroke = good;
+  for (size_t i = 1; i < one_stroke.size(); ++i)
+    one_stroke[0].xy.insert(one_stroke[0].xy.end(), one_stroke[i].xy.begin(),
+                            one_stroke[i].xy.end());
+  one_stroke.resize(1);
+  EXPECT_EQ(clean_line(one_stroke, "abcdef ghijk", "OK", false, o).drop, Drop::NoPenLifts);
   EXPECT_EQ(clean_line(good, "caf\xc3\xa9 noir ok", "OK", false, o).drop, Drop::NotPrintable);
   EXPECT_EQ(clean_line(good, "ab", "OK", false, o).drop, Drop::TooShort);
   EXPECT_EQ(clean_line({}, "abcdef ghijk", "OK", false, o).drop, Drop::NoInk);
@@ -251,12 +267,16 @@ TEST(UnipenCorpus, WritesSplitsByWriterDeterministically) {
   for (int w = 0; w < 12; ++w) {
     const std::string name = "w" + std::to_string(w);
     std::string pen = ".WRITER_ID " + name + "\n";
-    for (int l = 0; l < 3; ++l) pen += ".PEN_DOWN\n" + loops(12, 25, false, 0, 20);
+    // Three lines of three words, each word a stroke (components 0-2, 3-5, 6-8).
+    for (int l = 0; l < 3; ++l)
+      for (int word = 0; word < 3; ++word)
+        pen += ".PEN_DOWN\n" + loops(4, 25, false, word * 200, 20);
     r.write("include/s/data/" + name + ".dat", pen);
-    r.write("data/8/s/" + name + ".dat",
-            ".VERSION 1.0\n.INCLUDE s/s.doc\n.INCLUDE s/data/" + name +
-                ".dat\n.SEGMENT TEXT 0 OK \"line one , ok\"\n.SEGMENT TEXT 1 BAD \"line two ok\"\n"
-                ".SEGMENT TEXT 2 ? \"x\"\n");
+    r.write(
+        "data/8/s/" + name + ".dat",
+        ".VERSION 1.0\n.INCLUDE s/s.doc\n.INCLUDE s/data/" + name +
+            ".dat\n.SEGMENT TEXT 0-2 OK \"line one , ok\"\n.SEGMENT TEXT 3-5 BAD \"line two ok\"\n"
+            ".SEGMENT TEXT 6-8 ? \"x\"\n");
   }
   r.write("data/8/s/broken.dat", ".INCLUDE s/s.doc\n.PEN_DOWN\n1 one\n");
   CorpusOptions o;
