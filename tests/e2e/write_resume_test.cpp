@@ -258,9 +258,13 @@ TEST_F(WriteResume, AProfileChangeSinceTheJobIsRefused) {
 // about 355 s of simulated time, its home check at about 430 s): the page is on paper, so the job
 // is journaled done and there is nothing to resume, though the write still ends with the reset's
 // exit code (the check was not made).
+//
+// At 200x real time, not 1000x: the fault is placed in machine time, and a host that falls behind
+// on a busy computer stretches the job's machine time (at 1000x each millisecond late is a second
+// on the machine, which once moved the end of the page past 395 s).
 TEST_F(WriteResume, AResetDuringTheClosingHomeCheckLeavesTheJobDone) {
   const CommandRun run =
-      write("--vm-speed 1000 --vm-faults reset-at=395" + page_args(), "write.txt");
+      write("--vm-speed 200 --vm-faults reset-at=395" + page_args(), "write.txt");
   EXPECT_EQ(run.rc, 3) << run.output;
   EXPECT_NE(run.output.find("every move was done: the page is complete"), std::string::npos)
       << run.output;
@@ -339,7 +343,9 @@ class WriteResumeFault : public WriteResume, public ::testing::WithParamInterfac
 
 TEST_P(WriteResumeFault, StopsThenResumesToTheIntendedDrawing) {
   const std::string engine = GetParam().engine, fault = GetParam().fault;
-  const std::string speed = " --vm-speed 1000 ";
+  // 200x real time, so that a host late on a busy computer does not stretch machine time past
+  // where the faults were placed (see AResetDuringTheClosingHomeCheckLeavesTheJobDone).
+  const std::string speed = " --vm-speed 200 ";
   const CommandRun faulty = write(speed + "--vm-faults " + fault + " --trace " +
                                       (dir_ / "part1.json").string() + page_args(engine),
                                   "faulty.txt");
