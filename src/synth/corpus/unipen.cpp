@@ -291,9 +291,7 @@ File read_file(const std::string& path, const std::string& include_root) {
   return parse(buf.str(), path, include_root);
 }
 
-std::vector<Component> segment_strokes(const File& file, const Segment& segment,
-                                       Numbering numbering) {
-  // The component number a range means, as an index into file.components.
+std::vector<size_t> component_index(const File& file, Numbering numbering) {
   std::vector<size_t> index;
   for (size_t i = 0; i < file.components.size(); ++i) {
     const Component& c = file.components[i];
@@ -302,6 +300,12 @@ std::vector<Component> segment_strokes(const File& file, const Segment& segment,
         (numbering == Numbering::PenDownOnly && c.pen_down))
       index.push_back(i);
   }
+  return index;
+}
+
+std::vector<Component> segment_strokes(const File& file, const Segment& segment,
+                                       Numbering numbering) {
+  const std::vector<size_t> index = component_index(file, numbering);
   const size_t count = index.size();
   std::vector<Component> strokes;
   for (const auto& [first, last] : segment.ranges) {

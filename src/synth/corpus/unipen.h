@@ -56,6 +56,8 @@ struct File {
 // `.PEN_DOWN` ones. The format does not say; sites differ (docs/corpus.md).
 enum class Numbering { AllBlocks, NonEmptyBlocks, PenDownOnly };
 const char* numbering_name(Numbering n);
+// Component number k under `numbering` is file.components[component_index(file, numbering)[k]].
+std::vector<size_t> component_index(const File& file, Numbering numbering);
 
 // Reads `path` and its includes; `.INCLUDE name` is looked up under `include_root`. Throws
 // CorpusError "<file>:<line>: <what>" for an unknown keyword, a sample that is not numbers, a

@@ -49,15 +49,10 @@ Fit numbering_fit(const File& file, Numbering n) {
     }
   }
   // Coverage, by component: which pen-down blocks the ranges reach under this numbering.
-  std::vector<size_t> index;
+  const std::vector<size_t> index = component_index(file, n);
   size_t pen_down = 0;
-  for (size_t i = 0; i < file.components.size(); ++i) {
-    const Component& c = file.components[i];
+  for (const Component& c : file.components)
     if (c.pen_down && !c.xy.empty()) ++pen_down;
-    if (n == Numbering::AllBlocks || (n == Numbering::NonEmptyBlocks && !c.xy.empty()) ||
-        (n == Numbering::PenDownOnly && c.pen_down))
-      index.push_back(i);
-  }
   for (const Segment& s : file.segments)
     if (s.hierarchy == "TEXT")
       for (const auto& [first, last] : s.ranges)
