@@ -8,7 +8,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_library(penscript_rnn model_file.cpp layout.cpp dataset.cpp corpus_lines.cpp sampler.cpp
                          rehearsal.cpp resampling.cpp line_ink.cpp style.cpp style_file.cpp style_sample.cpp
                          adapt_options.cpp adapt_wire.cpp adapt_process.cpp torch_helper.cpp
-                         rnn_engine.cpp)
+                         rnn_engine.cpp style_inputs.cpp)
 target_include_directories(penscript_rnn PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(penscript_rnn PUBLIC penscript_ink penscript_corpus penscript_machine
                                            nlohmann_json::nlohmann_json

@@ -15,6 +15,7 @@ std::vector<Line> read_file(const std::string& path, const PrepareOptions& optio
   corpus::Record record;
   while ((limit == 0 || lines.size() < limit) && reader.next(record)) {
     Line line = prepare_line(record.text, record.points, options);
+    line.writer = record.writer;
     if (usable(line, options))
       lines.push_back(std::move(line));
     else

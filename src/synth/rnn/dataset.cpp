@@ -68,6 +68,7 @@ Normalisation offset_statistics(const std::vector<Line>& lines) {
 
 Example encode(const Line& line, const ModelInfo& info) {
   Example ex;
+  ex.writer = line.writer;
   for (char c : line.text) {
     const size_t at = info.alphabet.find(c);
     if (at == std::string::npos)

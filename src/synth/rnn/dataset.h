@@ -22,6 +22,7 @@ struct PrepareOptions {
 struct Line {
   std::string text;
   std::vector<std::array<float, 3>> offsets;
+  int writer = -1;  // the corpus's writer id (corpus::Record::writer); -1 unknown
 };
 
 // Points [x_mm, y_mm, eos] (eos = 1 on the last point of a stroke) to a resampled Line. Stroke
@@ -40,6 +41,7 @@ Normalisation offset_statistics(const std::vector<Line>& lines);
 struct Example {
   std::vector<int> chars;
   std::vector<std::array<float, 3>> offsets;
+  int writer = -1;  // Line::writer: which training writer's style vector it reads
 };
 // Throws std::invalid_argument naming a character missing from the alphabet.
 Example encode(const Line& line, const ModelInfo& info);

@@ -21,6 +21,9 @@ struct Sizes {
   int layers = 2;     // LSTM layers (the window sits after the first)
   int window = 10;    // K attention Gaussians
   int mixtures = 20;  // M output Gaussians
+  // S: the length of the per-writer style vector, an extra input of every LSTM layer (its columns
+  // last in each w_ih). 0 = none, as in every file from before it existed.
+  int style = 0;
 };
 
 // Offsets are measured in x-heights and normalised: (d - mean) / std per axis.
@@ -33,6 +36,9 @@ struct ModelInfo {
   Sizes sizes;
   std::string alphabet;  // the characters the network knows, printable ASCII, in index order
   Normalisation norm;
+  // Where the training writers' style vectors lie, per dimension (empty when S = 0 or unknown), so
+  // a sampler can draw a plausible writer that never was.
+  std::vector<float> style_mean, style_std;
 };
 
 // Output layout: [eos logit, pi(M), mu_x(M), mu_y(M), log sigma_x(M), log sigma_y(M), rho(M)].
@@ -44,6 +50,7 @@ inline int input_size() {
 }
 
 // Parameter names and shapes in a fixed order. LSTM gates are ordered i, f, g, o (as libtorch).
+// Input columns: l1_w_ih [x (3) | window (A) | style (S)], ln_w_ih [x | h_{n-1} | window | style].
 std::vector<std::pair<std::string, std::vector<int64_t>>> parameter_shapes(const ModelInfo& info);
 
 nlohmann::json info_to_json(const ModelInfo& info);

@@ -52,6 +52,20 @@ struct Random {
 
 }  // namespace
 
+std::vector<float> random_writer(const ModelInfo& info, uint64_t seed) {
+  if (info.sizes.style == 0)
+    throw std::invalid_argument("this network has no style inputs: it has no writers to draw from");
+  if (info.style_mean.size() != size_t(info.sizes.style))
+    throw std::invalid_argument(
+        "this network's file does not say where its writers' style vectors lie (style_mean, "
+        "style_std): it cannot draw a random writer");
+  Random rng(mix(seed) ^ 0x5717E5ull);
+  std::vector<float> style;
+  for (size_t d = 0; d < info.style_mean.size(); ++d)
+    style.push_back(float(info.style_mean[d] + info.style_std[d] * rng.normal()));
+  return style;
+}
+
 struct Sampler::Impl {
   ModelInfo info;
   Eigen::Index h = 0, a = 0, k = 0, m = 0, layers = 0;
@@ -61,6 +75,9 @@ struct Sampler::Impl {
   // one contiguous slice from the top, deeper layers take two products.
   std::vector<RowMajor> w;  // per layer: columns in the order of the state's rows
   std::vector<VectorXf> bias;
+  // Per layer, the style's columns of w_ih [4H x S] (none when S = 0). A line's style vector is
+  // the same at every step, so it is folded into that line's biases once (LineState::bias).
+  std::vector<RowMajor> w_style;
   RowMajor win_w, out_w;
   VectorXf win_b, out_b;
 
@@ -74,11 +91,17 @@ struct Sampler::Impl {
   // step itself allocates nothing).
   struct LineState {
     VectorXf s, c, kappa, gates, abk, y;
+    std::vector<VectorXf> bias;  // per layer: its bias plus the style's share of its gates
     std::vector<int> chars;
   };
 
-  LineState start(std::vector<int> chars) const {
+  LineState start(std::vector<int> chars, const std::vector<float>& style) const {
     LineState l;
+    l.bias = bias;
+    if (!style.empty()) {
+      const Eigen::Map<const VectorXf> sv(style.data(), Eigen::Index(style.size()));
+      for (size_t n = 0; n < l.bias.size(); ++n) l.bias[n] += w_style[n] * sv;
+    }
     l.s = VectorXf::Zero(h_at(layers));
     l.c = VectorXf::Zero(layers * h);
     l.kappa = VectorXf::Zero(k);
@@ -106,7 +129,7 @@ struct Sampler::Impl {
       l.gates.noalias() = wn.leftCols(top()) * l.s.head(top());
       l.gates.noalias() += wn.rightCols(rows) * l.s.segment(from, rows);
     }
-    l.gates += bias[size_t(n)];
+    l.gates += l.bias[size_t(n)];
     lstm(l, n);
   }
 
@@ -173,6 +196,18 @@ struct Sampler::Impl {
     return {float(mx + sx * z1), float(my + sy * (rho * z1 + std::sqrt(1 - rho * rho) * z2)), eos};
   }
 
+  void check_style(const std::vector<float>& style) const {
+    if (style.empty()) return;
+    if (style.size() != size_t(info.sizes.style))
+      throw std::invalid_argument(
+          info.sizes.style == 0
+              ? std::string("this network has no style inputs: it takes no style vector")
+              : "the style vector has " + std::to_string(style.size()) +
+                    " numbers; the network reads " + std::to_string(info.sizes.style));
+    if (!std::all_of(style.begin(), style.end(), [](float v) { return std::isfinite(v); }))
+      throw std::invalid_argument("the style vector has a number that is not finite");
+  }
+
   std::vector<int> encode_text(const std::string& text) const {
     std::vector<int> out;
     for (char ch : text) {
@@ -194,7 +229,7 @@ struct Sampler::Impl {
   SampledLine line(const std::string& text, size_t line_id, double sampling_bias, int attempt,
                    const SampleOptions& options, const Priming* priming) const {
     const std::string prefix = priming ? priming->line.text + " " : "";
-    LineState l = start(encode_text(prefix + text));
+    LineState l = start(encode_text(prefix + text), options.style);
     Random rng(mix(mix(options.seed) + line_id) + uint64_t(attempt));
     VectorXf pi(m);
     if (priming) {
@@ -275,20 +310,25 @@ Sampler::Sampler(const ModelFile& file, const std::string& path) : impl_(std::ma
   s.k = s.info.sizes.window;
   s.m = s.info.sizes.mixtures;
   s.layers = s.info.sizes.layers;
-  // Layer 1: w_ih is [x | window], w_hh reads h_1: together they match the state's rows.
+  const Eigen::Index style = s.info.sizes.style;
+  // Layer 1: w_ih is [x | window | style], w_hh reads h_1: [x | window] and w_hh match the
+  // state's rows.
   const RowMajor w1_ih = matrix(file, "l1_w_ih"), w1_hh = matrix(file, "l1_w_hh");
   RowMajor w1(4 * s.h, s.top() + s.h);
-  w1 << w1_ih, w1_hh;
+  w1 << w1_ih.leftCols(s.top()), w1_hh;
   s.w.push_back(std::move(w1));
   s.bias.push_back(vector(file, "l1_b"));
-  // Layer n >= 2: w_ih is [x | h_{n-1} | window]; reordered to [x | window | h_{n-1} | h_n].
+  s.w_style.push_back(w1_ih.rightCols(style));
+  // Layer n >= 2: w_ih is [x | h_{n-1} | window | style]; reordered to [x | window | h_{n-1} |
+  // h_n].
   for (int n = 2; n <= s.info.sizes.layers; ++n) {
     const std::string l = "l" + std::to_string(n);
     const RowMajor ih = matrix(file, l + "_w_ih"), hh = matrix(file, l + "_w_hh");
     RowMajor wn(4 * s.h, s.top() + 2 * s.h);
-    wn << ih.leftCols(3), ih.rightCols(s.a), ih.middleCols(3, s.h), hh;
+    wn << ih.leftCols(3), ih.middleCols(3 + s.h, s.a), ih.middleCols(3, s.h), hh;
     s.w.push_back(std::move(wn));
     s.bias.push_back(vector(file, l + "_b_ih") + vector(file, l + "_b_hh"));
+    s.w_style.push_back(ih.rightCols(style));
   }
   s.win_w = matrix(file, "win_w");
   s.win_b = vector(file, "win_b");
@@ -308,6 +348,7 @@ std::vector<SampledLine> Sampler::sample(const std::vector<std::string>& texts,
                                          const SampleOptions& options, const Priming* priming,
                                          std::vector<size_t> ids) const {
   for (const std::string& t : texts) impl_->encode_text(t);  // refuse before any work
+  impl_->check_style(options.style);
   if (priming) impl_->encode_text(priming->line.text);
   if (ids.empty())
     for (size_t i = 0; i < texts.size(); ++i) ids.push_back(i);
@@ -355,8 +396,10 @@ std::vector<SampledLine> Sampler::sample(const std::vector<std::string>& texts,
   return result;
 }
 
-std::vector<std::vector<float>> Sampler::outputs(const Example& example) const {
-  Impl::LineState l = impl_->start(example.chars);
+std::vector<std::vector<float>> Sampler::outputs(const Example& example,
+                                                 const std::vector<float>& style) const {
+  impl_->check_style(style);
+  Impl::LineState l = impl_->start(example.chars, style);
   std::vector<std::vector<float>> rows;
   for (const auto& o : example.offsets) {
     impl_->step(l, nullptr, nullptr);

@@ -35,7 +35,16 @@ struct SampleOptions {
   // such strokes started at shares >= 1 (one point, drawn as a stray dot), the last letter's own
   // strokes at < 0.05 (37 lines), 4 between 0.05 and 1. Infinity keeps every stroke.
   double trailing_stroke_share = 0.1;
+  // The writer's style vector, for a network with style inputs (ModelInfo::sizes.style numbers):
+  // a fitted one (adapt's style method), a random writer (random_writer()), or empty: zero, the
+  // average writer. A network without style inputs takes only the empty one.
+  std::vector<float> style;
 };
+
+// A plausible writer that never was: each dimension drawn from the normal distribution of the
+// training writers' vectors (ModelInfo::style_mean, style_std), by `seed` alone. Throws
+// std::invalid_argument for a network without style inputs or without that distribution.
+std::vector<float> random_writer(const ModelInfo& info, uint64_t seed);
 
 // Handwriting to imitate (Graves 5.5): the network first reads these offsets (x-heights, as a
 // Line) with their text, then writes the requested text in the same hand.
@@ -66,7 +75,8 @@ class Sampler {
                                   const SampleOptions& options, const Priming* priming = nullptr,
                                   std::vector<size_t> line_ids = {}) const;
   // Raw outputs with the pen moves fed in (teacher forcing), for the parity test with libtorch.
-  std::vector<std::vector<float>> outputs(const Example& example) const;
+  std::vector<std::vector<float>> outputs(const Example& example,
+                                          const std::vector<float>& style = {}) const;
 
  private:
   struct Impl;
