@@ -30,6 +30,12 @@ app::CommandRegistration train_command{
        sub.add_option("--layers", o.sizes.layers, "LSTM layers");
        sub.add_option("--window", o.sizes.window, "attention Gaussians (K)");
        sub.add_option("--mixtures", o.sizes.mixtures, "output mixture components (M)");
+       sub.add_option("--style-size", o.sizes.style,
+                      "a style vector of S numbers per training writer, an input of every LSTM "
+                      "layer (0: none); with --init, widens a network without style inputs");
+       sub.add_option("--style-l2", o.style_l2,
+                      "L2 penalty on the writers' style vectors (weight * mean |s|^2 per line)")
+           ->capture_default_str();
        sub.add_option("--seed", o.seed, "seed of the initial weights and the batch order");
        sub.add_flag("--resume", o.resume, "continue from the checkpoint (MODEL.ckpt)");
        sub.add_option("--init", o.init_model_path,

@@ -10,6 +10,8 @@
 #include <map>
 #include <sstream>
 
+#include "synth/rnn/style_inputs.h"
+
 namespace synth::rnn {
 namespace {
 
@@ -18,15 +20,29 @@ namespace F = torch::nn::functional;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kLog2Pi = 1.8378770664093453;
+// The training writers' style vectors [writers x S], a parameter of the trainer (and of the files
+// it writes), not of the network: the sampler reads a vector, never the table.
+constexpr const char* kStyleTable = "writer_styles";
 
-// The network's parameters by name, in parameter_shapes() order.
+// The network's parameters by name, in parameter_shapes() order (then the style table, training).
 struct Network {
   ModelInfo info;
   std::vector<std::string> names;
   std::map<std::string, Tensor> p;
+  std::vector<int> style_writers;      // the table's rows: corpus writer ids
+  std::map<int, int64_t> writer_rows;  // writer id -> row
 
   Tensor& operator[](const std::string& name) { return p.at(name); }
 };
+
+void set_style_table(Network& net, std::vector<int> writers, Tensor table) {
+  net.style_writers = std::move(writers);
+  net.writer_rows.clear();
+  for (size_t i = 0; i < net.style_writers.size(); ++i)
+    net.writer_rows[net.style_writers[i]] = int64_t(i);
+  net.names.push_back(kStyleTable);
+  net.p[kStyleTable] = table.set_requires_grad(true);
+}
 
 Network network_from_file(const ModelFile& file, const ModelInfo& info) {
   Network net;
@@ -96,18 +112,51 @@ Batch make_batch(const std::vector<const Example*>& examples, int64_t alphabet) 
   return batch;
 }
 
-// The forward pass over a whole batch: raw outputs [B,T,output_size].
-Tensor forward(Network& net, const Batch& batch) {
+// The style vector each line of a training batch reads [B,S]: its writer's row of the table, zero
+// for a line whose writer has none. Undefined for a network without style inputs.
+Tensor writer_styles(const Network& net, const std::vector<const Example*>& examples) {
+  const int64_t b = int64_t(examples.size()), s = net.info.sizes.style;
+  if (s == 0) return {};
+  auto table = net.p.find(kStyleTable);
+  if (table == net.p.end() || net.writer_rows.empty()) return torch::zeros({b, s});
+  std::vector<int64_t> rows;
+  std::vector<float> known;
+  for (const Example* e : examples) {
+    auto it = net.writer_rows.find(e->writer);
+    rows.push_back(it == net.writer_rows.end() ? 0 : it->second);
+    known.push_back(it == net.writer_rows.end() ? 0.0f : 1.0f);
+  }
+  return table->second.index_select(0, torch::tensor(rows, torch::kLong)) *
+         torch::tensor(known).unsqueeze(1);
+}
+
+// One style vector for every line of a batch of `b`: the fine-tuned one (kStyleParameter) if
+// there is one, else zero (validation: its writers are not among the training writers).
+Tensor shared_style(const Network& net, int64_t b) {
+  const int64_t s = net.info.sizes.style;
+  if (s == 0) return {};
+  auto it = net.p.find(kStyleParameter);
+  if (it == net.p.end()) return torch::zeros({b, s});
+  return it->second.unsqueeze(0).expand({b, s});
+}
+
+// The forward pass over a whole batch: raw outputs [B,T,output_size]. `style` [B,S] (undefined
+// when S = 0) joins every layer's input, as the last columns of its w_ih.
+Tensor forward(Network& net, const Batch& batch, const Tensor& style) {
   const Sizes& s = net.info.sizes;
   const int64_t b = batch.x.size(0), t_len = batch.x.size(1), h = s.hidden, k = s.window;
-  const int64_t u_len = batch.chars.size(1);
+  const int64_t u_len = batch.chars.size(1), a = int64_t(net.info.alphabet.size());
   Tensor w_ih = net["l1_w_ih"];
   // The pen input's share of the first layer's gates, for all steps at once.
   Tensor x_gates = torch::matmul(batch.x, w_ih.narrow(1, 0, 3).t()) + net["l1_b"];
+  // The style's share is the same at every step. Added on its own, so zero columns (a network
+  // widened for style inputs) add exact zeros and change nothing.
+  if (s.style > 0)
+    x_gates = x_gates + torch::matmul(style, w_ih.narrow(1, 3 + a, s.style).t()).unsqueeze(1);
   // unbind, not select(1, t) in the loop: select's backward writes a zero tensor of the whole
   // sequence for every step (quadratic in the length; it made training steps 10x slower).
   const std::vector<Tensor> x_steps = x_gates.unbind(1);
-  Tensor w_window = w_ih.narrow(1, 3, w_ih.size(1) - 3).t();
+  Tensor w_window = w_ih.narrow(1, 3, a).t();
   Tensor w_hh = net["l1_w_hh"].t();
   Tensor win_w = net["win_w"].t(), win_b = net["win_b"];
   Tensor u = torch::arange(u_len, torch::kFloat32).view({1, 1, u_len});
@@ -133,7 +182,10 @@ Tensor forward(Network& net, const Batch& batch) {
   Tensor all_windows = torch::stack(windows, 1);
   for (int n = 2; n <= s.layers; ++n) {
     const std::string l = "l" + std::to_string(n);
-    Tensor input = torch::cat({batch.x, layers.back(), all_windows}, 2);
+    Tensor input = s.style > 0 ? torch::cat({batch.x, layers.back(), all_windows,
+                                             style.unsqueeze(1).expand({b, t_len, s.style})},
+                                            2)
+                               : torch::cat({batch.x, layers.back(), all_windows}, 2);
     Tensor zero = torch::zeros({1, b, h});
     auto out = torch::lstm(input, {zero, zero},
                            {net[l + "_w_ih"], net[l + "_w_hh"], net[l + "_b_ih"], net[l + "_b_hh"]},
@@ -224,9 +276,26 @@ Network initialise(const ModelInfo& info, uint64_t seed) {
   return net;
 }
 
+// The per-dimension mean and (population) std of the table's rows, for drawing a random writer.
+void style_distribution(const Network& net, ModelInfo& info) {
+  info.style_mean.clear();
+  info.style_std.clear();
+  auto table = net.p.find(kStyleTable);
+  if (table == net.p.end() || table->second.size(0) == 0) return;
+  torch::NoGradGuard no_grad;
+  const Tensor mean = table->second.mean(0), std = table->second.std(0, /*unbiased=*/false);
+  for (int64_t d = 0; d < mean.size(0); ++d) {
+    info.style_mean.push_back(mean[d].item<float>());
+    info.style_std.push_back(std[d].item<float>());
+  }
+}
+
 ModelFile to_file(const Network& net, const Adam* adam) {
   ModelFile file;
-  file.header = info_to_json(net.info);
+  ModelInfo info = net.info;
+  style_distribution(net, info);
+  file.header = info_to_json(info);
+  if (!net.style_writers.empty()) file.header["style_writers"] = net.style_writers;
   for (const auto& name : net.names) {
     file.tensors["p/" + name] = from_torch(net.p.at(name));
     if (adam && adam->t > 0) {
@@ -250,7 +319,9 @@ Evaluation evaluate(Network& net, const std::vector<Example>& examples, size_t b
     for (size_t i = at; i < std::min(examples.size(), at + batch_size); ++i)
       chunk.push_back(&examples[i]);
     Batch batch = make_batch(chunk, int64_t(net.info.alphabet.size()));
-    total += point_loss(forward(net, batch), batch, net.info.sizes.mixtures).sum().item<double>();
+    const Tensor style = shared_style(net, batch.lines);
+    total +=
+        point_loss(forward(net, batch, style), batch, net.info.sizes.mixtures).sum().item<double>();
     points += batch.points;
     lines += batch.lines;
   }
@@ -288,13 +359,21 @@ ModelFile initial_model(const ModelInfo& info, uint64_t seed) {
   return to_file(initialise(info, seed), nullptr);
 }
 
-std::vector<std::vector<float>> torch_outputs(const ModelFile& model, const Example& example) {
+std::vector<std::vector<float>> torch_outputs(const ModelFile& model, const Example& example,
+                                              const std::vector<float>& style) {
   const ModelInfo info = info_from_json(model.header, "<model>");
   check_parameters(model, info, "<model>");
+  if (!style.empty() && style.size() != size_t(info.sizes.style))
+    throw std::invalid_argument("the style vector has " + std::to_string(style.size()) +
+                                " numbers; the network reads " + std::to_string(info.sizes.style));
   Network net = network_from_file(model, info);
   torch::NoGradGuard no_grad;
   Batch batch = make_batch({&example}, int64_t(info.alphabet.size()));
-  torch::Tensor out = forward(net, batch).squeeze(0).contiguous();
+  torch::Tensor s;
+  if (info.sizes.style > 0)
+    s = style.empty() ? torch::zeros({1, info.sizes.style})
+                      : torch::tensor(style).view({1, info.sizes.style});
+  torch::Tensor out = forward(net, batch, s).squeeze(0).contiguous();
   std::vector<std::vector<float>> rows(size_t(out.size(0)));
   for (int64_t t = 0; t < out.size(0); ++t) {
     torch::Tensor row = out[t];
@@ -303,10 +382,14 @@ std::vector<std::vector<float>> torch_outputs(const ModelFile& model, const Exam
   return rows;
 }
 
-double torch_loss(const ModelFile& model, const std::vector<Example>& examples) {
+double torch_loss(const ModelFile& model, const std::vector<Example>& examples,
+                  const std::vector<float>& style) {
   const ModelInfo info = info_from_json(model.header, "<model>");
   check_parameters(model, info, "<model>");
+  if (!style.empty() && style.size() != size_t(info.sizes.style))
+    throw std::invalid_argument("the style vector does not fit the network");
   Network net = network_from_file(model, info);
+  if (!style.empty()) net.p[kStyleParameter] = torch::tensor(style);
   return evaluate(net, examples, 16).per_point;
 }
 
@@ -338,6 +421,15 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
     const ModelInfo info = info_from_json(ckpt.header, ckpt_path);
     check_parameters(ckpt, info, ckpt_path);
     net = network_from_file(ckpt, info);
+    const auto writers = ckpt.header.value("style_writers", std::vector<int>{});
+    if (info.sizes.style > 0 && !writers.empty()) {
+      auto table = ckpt.tensors.find(std::string("p/") + kStyleTable);
+      if (table == ckpt.tensors.end())
+        throw ModelError(ckpt_path + " has style inputs but no table of the writers' vectors");
+      if (table->second.shape != std::vector<int64_t>{int64_t(writers.size()), info.sizes.style})
+        throw ModelError(ckpt_path + ": the writers' style table does not match its writers");
+      set_style_table(net, writers, to_torch(table->second));
+    }
     const nlohmann::json& tr = ckpt.header.at("trainer");
     step = tr.at("step").get<int64_t>();
     epoch = tr.at("epoch").get<uint64_t>();
@@ -358,8 +450,19 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
     say("resumed " + ckpt_path + " at step " + std::to_string(step));
   } else if (!options.init_model_path.empty()) {
     ModelFile init = load_model_file(options.init_model_path);
-    const ModelInfo info = info_from_json(init.header, options.init_model_path);
+    ModelInfo info = info_from_json(init.header, options.init_model_path);
     check_parameters(init, info, options.init_model_path);
+    const int want_style = options.sizes.style;
+    if (want_style > 0 && info.sizes.style == 0) {
+      init = with_style_inputs(init, want_style);
+      info = info_from_json(init.header, options.init_model_path);
+      say("the warm start gets style inputs of " + std::to_string(want_style) +
+          " (zero columns: it starts as the same function)");
+    } else if (want_style > 0 && want_style != info.sizes.style) {
+      throw std::invalid_argument(options.init_model_path + " has style inputs of " +
+                                  std::to_string(info.sizes.style) + ", not " +
+                                  std::to_string(want_style));
+    }
     net = network_from_file(init, info);
     record["warm_start"] = {{"from", options.init_model_path},
                             {"its_training", init.header.value("training", nlohmann::json())}};
@@ -378,6 +481,24 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
         << "step,epoch,train_nats_per_point,train_nats_per_line,valid_nats_per_point,"
            "valid_nats_per_line,grad_norm,wall_seconds\n";
   }
+  // A new style table (fresh or warm start), one row per training writer. Small random rows, not
+  // zero: with zero rows and zero columns (a widened warm start) neither would get a gradient.
+  // Without writers there is no table: every line reads the zero vector.
+  std::vector<int> writers;
+  if (net.info.sizes.style > 0 && !options.resume)
+    for (const Line& l : train_lines)
+      if (l.writer >= 0) writers.push_back(l.writer);
+  std::sort(writers.begin(), writers.end());
+  writers.erase(std::unique(writers.begin(), writers.end()), writers.end());
+  if (!writers.empty()) {
+    torch::manual_seed(options.seed + 1);
+    set_style_table(net, writers,
+                    torch::randn({int64_t(writers.size()), int64_t(net.info.sizes.style)}) * 0.1);
+    say("style vectors of " + std::to_string(net.info.sizes.style) + " for " +
+        std::to_string(writers.size()) + " training writers");
+  }
+  if (net.info.sizes.style > 0)
+    say("validation reads the zero style vector (its writers are not among the training writers)");
   const ModelInfo& info = net.info;
 
   std::vector<Example> train_ex, valid_ex;
@@ -439,9 +560,13 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
       ++epoch;
     }
     Batch batch = make_batch(chosen, int64_t(info.alphabet.size()));
-    torch::Tensor total = point_loss(forward(net, batch), batch, info.sizes.mixtures).sum();
+    const torch::Tensor style = writer_styles(net, chosen);
+    torch::Tensor total = point_loss(forward(net, batch, style), batch, info.sizes.mixtures).sum();
     const double loss_sum = total.item<double>();
-    (total / double(batch.points)).backward();
+    torch::Tensor objective = total / double(batch.points);
+    if (style.defined() && options.style_l2 > 0)
+      objective = objective + options.style_l2 * style.pow(2).sum() / double(batch.lines);
+    objective.backward();
     const double norm = clip_gradients(net, options.clip_norm);
     ++step;
     if (std::isfinite(loss_sum) && std::isfinite(norm)) {
@@ -505,6 +630,12 @@ FineTuner::FineTuner(const ModelFile& base, const std::vector<std::string>& trai
   impl_->clip_norm = clip_norm;
   // clip_gradients and adam_step walk net.names: only the trained parameters go there.
   Network& net = impl_->net;
+  if (std::find(trainable.begin(), trainable.end(), kStyleParameter) != trainable.end()) {
+    if (info.sizes.style == 0)
+      throw std::invalid_argument(
+          "the network has no style inputs: a style vector cannot be fitted");
+    net.p[kStyleParameter] = torch::zeros({int64_t(info.sizes.style)}).set_requires_grad(true);
+  }
   for (const std::string& name : trainable)
     if (!net.p.count(name)) throw std::invalid_argument("the network has no parameter " + name);
   for (const std::string& name : net.names) {
@@ -521,7 +652,9 @@ double FineTuner::step(const std::vector<Example>& batch_lines) {
   std::vector<const Example*> chosen;
   for (const Example& e : batch_lines) chosen.push_back(&e);
   Batch batch = make_batch(chosen, int64_t(net.info.alphabet.size()));
-  torch::Tensor total = point_loss(forward(net, batch), batch, net.info.sizes.mixtures).sum();
+  const torch::Tensor style = shared_style(net, batch.lines);
+  torch::Tensor total =
+      point_loss(forward(net, batch, style), batch, net.info.sizes.mixtures).sum();
   const double loss_sum = total.item<double>();
   if (net.names.empty()) return loss_sum / double(batch.points);
   torch::Tensor objective = total / double(batch.points);

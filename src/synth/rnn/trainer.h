@@ -23,7 +23,13 @@ struct TrainOptions {
   std::string log_path;         // default: model_path + ".log.csv"
   int64_t steps = 10000;        // train until this many steps in total (a resumed run continues)
   size_t batch = 32;
+  // sizes.style > 0 learns a style vector per training writer (a table [writers x S] trained with
+  // the network; Line::writer picks the row, a line without a writer reads the zero vector). With
+  // init_model_path it may widen a network without style inputs (zero columns: the same function).
   Sizes sizes;
+  // L2 penalty on the style vectors: style_l2 * the mean over a batch's lines of |s|^2 joins each
+  // step's loss (nats per point), so zero stays the average writer a sampler can start from.
+  double style_l2 = 0.01;
   uint64_t seed = 1;
   bool resume = false;  // continue from checkpoint_path (sizes and data come from it)
   // Start from this trained network's weights, sizes, alphabet and normalisation (a warm start:
@@ -60,14 +66,21 @@ ModelFile initial_model(const ModelInfo& info, uint64_t seed);
 
 // The network's raw outputs (see output_size()) for every point of `example` with the pen moves
 // fed in (teacher forcing): outputs[t] predicts offsets[t] from the offsets before it.
-std::vector<std::vector<float>> torch_outputs(const ModelFile& model, const Example& example);
+// `style`: the style vector the line reads (empty: zero; else the model's style size).
+std::vector<std::vector<float>> torch_outputs(const ModelFile& model, const Example& example,
+                                              const std::vector<float>& style = {});
 
-// Mean negative log-likelihood in nats per point of `examples` under `model`.
-double torch_loss(const ModelFile& model, const std::vector<Example>& examples);
+// Mean negative log-likelihood in nats per point of `examples` under `model`, every line reading
+// `style` (empty: zero).
+double torch_loss(const ModelFile& model, const std::vector<Example>& examples,
+                  const std::vector<float>& style = {});
 
 // Fine-tuning a trained network on a few lines (post-training, adapt.cpp): Adam on the named
 // parameters only, every other parameter frozen (and no gradient is computed for the layers below
-// the lowest trained one). libtorch stays in trainer.cpp.
+// the lowest trained one). The name kStyleParameter trains the style vector (shape [S], zero at
+// first) that every line reads, a network with style inputs only. libtorch stays in trainer.cpp.
+constexpr const char* kStyleParameter = "style";
+
 class FineTuner {
  public:
   // Throws ModelError for a file that is not a network, std::invalid_argument for an unknown name.
