@@ -34,6 +34,7 @@ struct AdaptArgs {
   synth::rnn::AdaptOptions options;
   std::string samples_dir, database = "penscript.db", trainable = "top";
   bool no_augment = false;
+  CLI::Option *steps_option = nullptr, *lr_option = nullptr;  // given, or the method's defaults
   double x_height = 0;  // of the samples in their units, when known; 0: estimated from the ink
 };
 
@@ -97,6 +98,10 @@ int run_adapt(AdaptArgs& a) {
   synth::rnn::AdaptOptions& o = a.options;
   synth::rnn::check_style_name(o.style);
   o.trainable = synth::rnn::parse_trainable(a.trainable);
+  if (o.trainable == synth::rnn::Trainable::style) {
+    if (a.steps_option->count() == 0) o.steps = synth::rnn::kStyleFitSteps;
+    if (a.lr_option->count() == 0) o.learning_rate = synth::rnn::kStyleFitLearningRate;
+  }
   o.augment = !a.no_augment;
   std::vector<synth::rnn::StyleSample> samples;
   if (!a.samples_dir.empty()) {
@@ -155,9 +160,17 @@ app::CommandRegistration adapt_command{
 #endif
        sub.add_option("--model", o.model_path, "base network (default: the shipped model)");
        sub.add_option("-o,--output", o.output, "style file (default models/styles/NAME.psstyle)");
-       sub.add_option("--steps", o.steps, "at most this many updates")->capture_default_str();
-       sub.add_option("--lr", o.learning_rate, "Adam learning rate")->capture_default_str();
-       sub.add_option("--train", a->trainable, "what trains: output, top (last LSTM + output), all")
+       a->steps_option = sub.add_option("--steps", o.steps,
+                                        "at most this many updates (--train style: " +
+                                            std::to_string(synth::rnn::kStyleFitSteps) + ")")
+                             ->capture_default_str();
+       a->lr_option = sub.add_option("--lr", o.learning_rate,
+                                     "Adam learning rate (--train style: " +
+                                         fixed(synth::rnn::kStyleFitLearningRate, 2) + ")")
+                          ->capture_default_str();
+       sub.add_option("--train", a->trainable,
+                      "what trains: output, top (last LSTM + output), all, or style (only the "
+                      "writer's style vector, the network frozen; a network with style inputs)")
            ->capture_default_str();
        sub.add_option("--heldout", o.heldout, "lines held out for early stopping")
            ->capture_default_str();

@@ -51,6 +51,7 @@ Line jittered(const std::string& text, const Points& points, double spacing, std
 }
 
 std::vector<std::string> trainable_names(Trainable t, const ModelInfo& info) {
+  if (t == Trainable::style) return {kStyleParameter};
   std::vector<std::string> names;
   const std::string top = "l" + std::to_string(info.sizes.layers) + "_";
   for (const auto& [name, shape] : parameter_shapes(info)) {
@@ -127,7 +128,7 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
   // Rehearsal: a pool to draw each step's lines from, and a few more that never train, whose loss
   // says whether the network still writes pretraining-like text as well as it did.
   std::vector<Example> rehearsal_pool, rehearsal_guard;
-  if (options.rehearsal > 0) {
+  if (options.rehearsal > 0 && options.trainable != Trainable::style) {
     std::vector<std::string> texts;
     for (size_t i : train) texts.push_back(samples[i].text);
     const size_t pool = std::max<size_t>(32, 4 * options.rehearsal);
@@ -229,6 +230,12 @@ AdaptResult adapt_style(const AdaptOptions& options, const std::vector<StyleSamp
   style.base_fingerprint = model_fingerprint(base);
   style.priming.line = sample_line(samples[priming], resampling);
   style.parameters = best_params;  // empty when the pretrained network stayed the best
+  if (options.trainable == Trainable::style) {
+    // The vector goes in its own place; empty (the average writer) when zero stayed the best.
+    auto vector = style.parameters.find(kStyleParameter);
+    if (vector != style.parameters.end()) style.style_vector = vector->second.data;
+    style.parameters.clear();
+  }
   style.record = {{"base_model", model_path},
                   {"samples", samples.size()},
                   {"train_lines", train.size()},

@@ -34,8 +34,19 @@ enum class Trainable {
   output,  // the mixture-density output layer only
   top,     // the last LSTM layer and the output layer (default)
   all,     // every parameter
+  // Only the writer's style vector (a network with style inputs, layout.h Sizes::style): the
+  // network stays frozen, so nothing it knew can be forgotten; S numbers fitted by maximum
+  // likelihood of the samples, as training fitted each training writer's. No rehearsal (other
+  // hands' lines would pull the one vector away from this writer).
+  style,
 };
-Trainable parse_trainable(const std::string& name);  // "output", "top", "all"; invalid_argument
+// The style-vector fit's own defaults, where the options keep post-training's: Adam on S numbers
+// takes larger steps, and more of them are cheap (a step costs a forward and backward pass, with
+// no weight gradients to keep).
+constexpr int kStyleFitSteps = 300;
+constexpr double kStyleFitLearningRate = 0.01;
+// "output", "top", "all", "style"; invalid_argument
+Trainable parse_trainable(const std::string& name);
 std::string trainable_name(Trainable t);
 
 struct AdaptOptions {

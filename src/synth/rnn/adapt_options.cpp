@@ -10,7 +10,8 @@ Trainable parse_trainable(const std::string& name) {
   if (name == "output") return Trainable::output;
   if (name == "top") return Trainable::top;
   if (name == "all") return Trainable::all;
-  throw std::invalid_argument("unknown part to train '" + name + "': output, top or all");
+  if (name == "style") return Trainable::style;
+  throw std::invalid_argument("unknown part to train '" + name + "': output, top, all or style");
 }
 
 std::string trainable_name(Trainable t) {
@@ -21,6 +22,8 @@ std::string trainable_name(Trainable t) {
       return "top";
     case Trainable::all:
       return "all";
+    case Trainable::style:
+      return "style";
   }
   return "?";
 }

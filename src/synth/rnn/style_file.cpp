@@ -50,6 +50,8 @@ void save_style_file(const StyleFile& style, const std::string& path) {
   for (const auto& o : style.priming.line.offsets)
     priming.data.insert(priming.data.end(), o.begin(), o.end());
   file.tensors["priming"] = priming;
+  if (!style.style_vector.empty())
+    file.tensors["style_vector"] = Tensor{{int64_t(style.style_vector.size())}, style.style_vector};
   save_model_file(file, path);
 }
 
@@ -85,6 +87,12 @@ StyleFile load_style_file(const std::string& path, const ModelFile& base) {
   for (const auto& [name, shape] : parameter_shapes(info)) shapes[name] = shape;
   for (auto& [key, t] : file.tensors) {
     if (key == "priming") continue;
+    if (key == "style_vector") {
+      if (t.shape != std::vector<int64_t>{info.sizes.style} || info.sizes.style == 0)
+        throw ModelError(path + ": its style vector does not fit the network: damaged style");
+      style.style_vector = t.data;
+      continue;
+    }
     const std::string name = key.rfind("p/", 0) == 0 ? key.substr(2) : "";
     if (!shapes.count(name) || shapes[name] != t.shape)
       throw ModelError(path + ": tensor " + key + " does not fit the network: damaged style");

@@ -1,5 +1,6 @@
-// A post-trained style (*.psstyle, written by adapt_style): the parameters post-training changed,
-// one of the writer's lines for priming, and the fingerprint of the base network they belong to.
+// A post-trained style (*.psstyle, written by adapt_style): the parameters post-training changed
+// or the fitted style vector (a network with style inputs), one of the writer's lines for
+// priming, and the fingerprint of the base network they belong to.
 // The same versioned container as the network (model_file.h), with "kind": "style".
 #pragma once
 #include <map>
@@ -18,6 +19,7 @@ struct StyleFile {
   std::string base_fingerprint;              // model_fingerprint() of the base network
   Priming priming;                           // one of the writer's lines (x-heights)
   std::map<std::string, Tensor> parameters;  // adapted values by parameter name; may be empty
+  std::vector<float> style_vector;           // the writer's fitted style vector; empty: none
   nlohmann::json record;                     // how it was made (steps, losses, options)
 };
 
