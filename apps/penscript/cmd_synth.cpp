@@ -21,7 +21,8 @@ struct SynthArgs {
   std::string engine;
   std::string out;
   std::string style;
-  uint64_t seed = 1;
+  std::string writer;
+  uint64_t seed = 1, writer_seed = 1;
   double bias = 0.75;
   double temperature = 1.0;
   double x_height = 2.5;
@@ -69,6 +70,8 @@ int run_synth(const SynthArgs& a) {
   opt.bias = a.bias;
   opt.temperature = a.temperature;
   opt.style = a.style;
+  opt.writer = a.writer;
+  opt.writer_seed = a.writer_seed;
   opt.x_height_mm = a.x_height;
   std::vector<ink::Ink> lines = engine->write_lines(split_lines(a.text), opt);
   const double pitch = a.line_pitch > 0 ? a.line_pitch : 4 * a.x_height;
@@ -97,6 +100,9 @@ app::CommandRegistration reg{
        sub.add_option("--style", a->style,
                       "font: a font name, writer=N, random, or FONT,writer=N; rnn: a style "
                       "(penscript adapt) or an ink JSON file to prime with");
+       sub.add_option("--writer", a->writer,
+                      "rnn, a network with style inputs: random (a writer drawn by --writer-seed)");
+       sub.add_option("--writer-seed", a->writer_seed, "which random writer (1)");
        sub.add_option("--bias", a->bias, "neatness: 0 wild, higher neater (0.75)");
        sub.add_option("--temperature", a->temperature,
                       "rnn: sampling noise after the bias, 0 = the means (1.0)")

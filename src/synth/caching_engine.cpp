@@ -19,6 +19,7 @@ std::string cache_key(const std::vector<std::string>& lines, const Options& o,
   std::string key;
   field(key, numbers);
   field(key, o.style);
+  field(key, o.writer + " " + std::to_string(o.writer_seed));
   field(key, revision);
   for (const std::string& line : lines) field(key, line);
   return key;

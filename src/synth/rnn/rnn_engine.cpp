@@ -63,6 +63,12 @@ class RnnEngine : public Engine {
     }
     const Priming* priming = style.line.offsets.empty() ? nullptr : &style;
     SampleOptions so;
+    if (styled) so.style = styled->style_vector;
+    if (options.writer == "random")
+      so.style = random_writer(sampler->info(), options.writer_seed);
+    else if (!options.writer.empty())
+      throw std::invalid_argument("unknown writer '" + options.writer +
+                                  "': random, or none for the style's or the average writer");
     so.bias = options.bias;
     so.temperature = options.temperature;
     so.seed = options.seed;
@@ -97,6 +103,7 @@ class RnnEngine : public Engine {
   struct Styled {
     Priming priming;
     std::unique_ptr<Sampler> sampler;  // null when the style kept the base network's parameters
+    std::vector<float> style_vector;   // the writer's fitted style vector, if the style has one
   };
 
   // Loaded once per file (and again when the file changes: `penscript adapt` rewrote it).
@@ -110,6 +117,7 @@ class RnnEngine : public Engine {
     const StyleFile file = load_style_file(path, base_);
     auto styled = std::make_shared<Styled>();
     styled->priming = file.priming;
+    styled->style_vector = file.style_vector;
     if (!file.parameters.empty())
       styled->sampler = std::make_unique<Sampler>(apply_style(base_, file), path);
     styles_[path] = {stamp, styled};
