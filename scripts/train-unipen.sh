@@ -32,10 +32,10 @@ mkdir -p "$(dirname "$MODEL")"
 STYLE_SIZE=${STYLE_SIZE:-0}
 # Whether a network file has style inputs: its JSON header (nlohmann, keys sorted) says "style":S.
 has_style() { head -c 1048576 "$1" | grep -aq '"style":[1-9]'; }
+ASIDE=$(dirname "$MODEL")/before-style
 if [ -f "$MODEL.ckpt" ] && { [ "$STYLE_SIZE" -eq 0 ] || has_style "$MODEL.ckpt"; }; then
   START=(--resume)
 elif [ -f "$MODEL.ckpt" ]; then
-  ASIDE=$(dirname "$MODEL")/before-style
   if [ -e "$ASIDE" ]; then
     echo "$ASIDE exists: a switch to style vectors was begun before; move it away first" >&2
     exit 1
@@ -48,6 +48,10 @@ elif [ -f "$MODEL.ckpt" ]; then
   [ -f "$FROM" ] || FROM="$FROM.ckpt"  # the checkpoint holds the same weights
   echo "moved the run without style inputs to $ASIDE; warm start with style vectors of $STYLE_SIZE"
   START=(--init "$FROM" --style-size "$STYLE_SIZE")
+elif [ -f "$ASIDE/$(basename "$MODEL")" ]; then
+  # The switch was begun and stopped before its first checkpoint: begin it again.
+  [ "$STYLE_SIZE" -gt 0 ] || STYLE_SIZE=16
+  START=(--init "$ASIDE/$(basename "$MODEL")" --style-size "$STYLE_SIZE")
 elif [ "$STYLE_SIZE" -gt 0 ]; then
   START=(--init "$WARM_START" --style-size "$STYLE_SIZE")
 else
