@@ -66,14 +66,15 @@ TEST(CachingEngine, AnyDifferenceInLinesOrOptionsWritesAgain) {
   const std::vector<void (*)(Options&)> changes = {
       [](Options& o) { o.seed = 2; },           [](Options& o) { o.bias = 0.7500001; },
       [](Options& o) { o.x_height_mm = 3; },    [](Options& o) { o.temperature = 0.5; },
-      [](Options& o) { o.style = "writer=3"; },
+      [](Options& o) { o.style = "writer=3"; }, [](Options& o) { o.writer = "random"; },
+      [](Options& o) { o.writer_seed = 2; },
   };
   for (auto change : changes) {
     Options o;
     change(o);
     engine.write_lines({"ab", "c"}, o);
   }
-  EXPECT_EQ(calls, 7);
+  EXPECT_EQ(calls, 9);
   EXPECT_EQ(engine.hits(), 0u);
 }
 

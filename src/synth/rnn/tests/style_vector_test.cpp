@@ -11,6 +11,7 @@
 
 #include "synth/corpus/corpus.h"
 #include "synth/rnn/adapt.h"
+#include "synth/rnn/rnn_engine.h"
 #include "synth/rnn/sampler.h"
 #include "synth/rnn/style_file.h"
 #include "synth/rnn/style_inputs.h"
@@ -248,6 +249,47 @@ TEST(StyleVector, SamplerTakesAStyleOnlyFromANetworkWithStyleInputs) {
   EXPECT_EQ(a, random_writer(info, 1));
   EXPECT_NE(a, b);
   EXPECT_EQ(a[0], 1.0f);  // a dimension every writer shares is drawn as it is
+}
+
+std::vector<float> ink_coordinates(const ink::Ink& ink) {
+  std::vector<float> out;
+  for (const auto& stroke : ink.strokes)
+    for (const auto& p : stroke) {
+      out.push_back(float(p.x));
+      out.push_back(float(p.y));
+    }
+  return out;
+}
+
+TEST(StyleVector, TheEngineWritesARandomWriterBySeed) {
+  const std::string dir = testing::temp_dir("style-engine");
+  ModelFile model = strong_model(2);
+  ModelInfo info = tiny_info(2);
+  info.style_mean = {0.0f, 0.0f};
+  info.style_std = {2.0f, 2.0f};
+  const nlohmann::json header = info_to_json(info);
+  for (const auto& [key, value] : header.items()) model.header[key] = value;
+  // A fast-moving attention, so the random network finishes its line.
+  for (int j = 0; j < 2; ++j) model.tensors.at("p/win_b").data[size_t(4 + j)] = -1.0f;
+  save_model_file(model, dir + "/styled.psrnn");
+  auto engine = make_rnn_engine(dir + "/styled.psrnn", 1);
+  Options o;
+  o.style = "none";
+  const auto average = ink_coordinates(engine->write_line("abc", o));
+  o.writer = "random";
+  const auto one = ink_coordinates(engine->write_line("abc", o));
+  EXPECT_EQ(ink_coordinates(engine->write_line("abc", o)), one);  // the same seed, the same writer
+  o.writer_seed = 2;
+  const auto two = ink_coordinates(engine->write_line("abc", o));
+  EXPECT_NE(one, average);
+  EXPECT_NE(one, two);
+  o.writer = "bob";
+  EXPECT_THROW(engine->write_line("abc", o), std::invalid_argument);
+  // A network without style inputs has no writers to draw.
+  save_model_file(strong_model(0), dir + "/plain.psrnn");
+  o.writer = "random";
+  EXPECT_THROW(make_rnn_engine(dir + "/plain.psrnn", 1)->write_line("abc", o),
+               std::invalid_argument);
 }
 
 // The synthetic writer as samples for adapt (millimetres, x-height 2.5 mm as the corpus).
