@@ -1,13 +1,15 @@
 # The penscript command. Every cmd_*.cpp in this folder is one subcommand; each links what it needs
 # through the libraries below (the ones that exist yet).
 file(GLOB PENSCRIPT_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(penscript main.cpp ${PENSCRIPT_COMMAND_SOURCES})
+# What several commands share for a person: reading the text, the output files, write's console.
+add_executable(penscript main.cpp ${PENSCRIPT_COMMAND_SOURCES} output_files.cpp write_console.cpp
+                         write_vm.cpp)
 target_compile_definitions(penscript PRIVATE PENSCRIPT_VERSION="${PROJECT_VERSION}")
 target_include_directories(penscript PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src
                                               ${PROJECT_SOURCE_DIR})
 target_link_libraries(penscript PRIVATE CLI11::CLI11 penscript_warnings Threads::Threads)
 foreach(lib penscript_ink penscript_text penscript_synth penscript_font penscript_corpus penscript_rnn penscript_machine penscript_journal
-            penscript_link penscript_vm penscript_plot penscript_server penscript_firmware_core
+            penscript_link penscript_vm penscript_plot penscript_pipeline penscript_server penscript_firmware_core
             penscript_bench_lib)
   if(TARGET ${lib})
     target_link_libraries(penscript PRIVATE ${lib})

@@ -1,31 +1,26 @@
 // penscript plot: drawings (SVG, G-code) and pages of drawings and handwriting (--page page.json)
 // -> one page of ink -> a job -> the machine (a Pico on a serial port, the virtual machine in this
-// process, or only a preview with --dry-run).
+// process, or only a preview with --dry-run). The job and its run are the pipeline's
+// (src/pipeline).
 #include <atomic>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <fstream>
-#include <map>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "command.h"
 #include "ink/deviation.h"
 #include "ink/ink_json.h"
-#include "ink/ink_svg.h"
-#include "link/machine_settings.h"
 #include "link/serial_port.h"
-#include "link/streamer.h"
 #include "machine/gcode_export.h"
-#include "machine/job_time.h"
-#include "machine/preview.h"
-#include "machine/transform.h"
+#include "output_files.h"
+#include "pipeline/block_writer.h"
+#include "pipeline/page_job.h"
+#include "pipeline/run.h"
 #include "plot/page.h"
 #include "plot/page_json.h"
-#include "synth/engine.h"
 #if __has_include("vm/in_process_transport.h")
 #include "vm/in_process_transport.h"
 #define PENSCRIPT_PLOT_HAS_VM 1
@@ -50,58 +45,10 @@ struct PlotArgs {
   std::string svg, ink_file, gcode, trace_file;
 };
 
-// Text blocks through the handwriting engines (synth/engine.h): the block's own lines, one baseline
-// under the other (no wrapping).
-class EngineTextWriter : public plot::TextWriter {
- public:
-  ink::Ink write(const plot::TextBlock& block) override {
-    const std::string name = block.engine.empty() ? synth::default_engine_name() : block.engine;
-    auto it = engines_.find(name);
-    if (it == engines_.end()) it = engines_.emplace(name, synth::make_engine(name)).first;
-    // Blank lines keep their place but are not sent to the engine.
-    std::vector<std::string> lines;
-    std::vector<size_t> rows;
-    std::istringstream in(block.text);
-    std::string line;
-    for (size_t row = 0; std::getline(in, line); ++row) {
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      lines.push_back(line);
-      rows.push_back(row);
-    }
-    ink::Ink out;
-    out.text = block.text;
-    if (lines.empty()) return out;
-    synth::Options o;
-    o.x_height_mm = block.x_height_mm;
-    o.bias = block.bias;
-    o.seed = block.seed;
-    o.style = block.style;
-    const std::vector<ink::Ink> written = it->second->write_lines(lines, o);
-    const double spacing =
-        block.line_spacing_mm > 0 ? block.line_spacing_mm : 3.2 * block.x_height_mm;
-    for (size_t i = 0; i < written.size() && i < rows.size(); ++i) {
-      ink::Ink l = written[i];
-      ink::translate(l, 0, spacing * static_cast<double>(rows[i]));
-      for (ink::Stroke& st : l.strokes) out.strokes.push_back(std::move(st));
-    }
-    return out;
-  }
-
- private:
-  std::map<std::string, std::unique_ptr<synth::Engine>> engines_;
-};
-
 std::atomic<bool> g_cancel{false};
 extern "C" void on_plot_interrupt(int) {
   g_cancel = true;
   std::signal(SIGINT, SIG_DFL);
-}
-
-void write_file(const std::string& path, const std::string& content) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  out << content;
-  if (!out) throw std::runtime_error("failed writing " + path);
 }
 
 plot::Vec2 page_size(const std::string& text) {
@@ -148,8 +95,58 @@ plot::Page single_drawing_page(const PlotArgs& a) {
   return page;
 }
 
-int stream(const PlotArgs& a, const machine::Profile& profile, const machine::Job& job,
-           const ink::Ink& intended, const plot::Page& page) {
+// Every tenth of the moves, a line.
+class PlotProgress : public pipeline::RunObserver {
+ public:
+  void progress(const pipeline::PageProgress& pp) override {
+    const link::Progress& p = pp.link;
+    const int decile = p.total ? static_cast<int>(10 * p.done / p.total) : 10;
+    if (decile == last_decile_) return;
+    last_decile_ = decile;
+    std::fprintf(stderr, "%d%% (%zu/%zu moves, %.0f of %.0f mm drawn)\n", decile * 10, p.done,
+                 p.total, p.drawn_mm, p.total_draw_mm);
+  }
+  void page_finished(const pipeline::PageEnd& end) override {
+    const link::StreamResult& r = end.result;
+    if (r.outcome == link::StreamResult::Outcome::kDone) return;
+    std::fprintf(stderr, "stopped at move %zu of %zu: %s\n", r.progress.done, r.progress.total,
+                 r.message.c_str());
+    code = r.outcome == link::StreamResult::Outcome::kCancelled ? 130 : 3;
+  }
+  int code = 0;
+
+ private:
+  int last_decile_ = -1;
+};
+
+#ifdef PENSCRIPT_PLOT_HAS_VM
+// How far what the virtual machine drew is from the drawing, and the trace's files.
+void report_trace(const PlotArgs& a, vm::VirtualMachine& machine, const ink::Ink& intended,
+                  const plot::Page& page) {
+  const ink::Ink trace = machine.trace();
+  std::fprintf(stderr, "done in %.0f s of machine time\n",
+               static_cast<double>(machine.now_us()) * 1e-6);
+  if (ink::point_count(intended) > 0 && ink::point_count(trace) > 0) {
+    ink::DeviationOptions o;
+    o.sample_mm = 0.1;           // a whole page: coarser than the benchmark's 0.02 mm
+    o.keep_above_mm = INFINITY;  // no pictures of the large samples here
+    const ink::DeviationReport d = ink::measure_deviation(intended, trace, o);
+    std::fprintf(
+        stderr,
+        "deviation of the drawn trace from the drawing: mean %.3f mm, 95%% %.3f mm, max %.3f mm; "
+        "drawing to trace: max %.3f mm\n",
+        d.drawn_to_intended_mean_mm, d.drawn_to_intended_p95_mm, d.drawn_to_intended_max_mm,
+        d.intended_to_drawn_max_mm);
+  } else {
+    std::fprintf(stderr, "no deviation measured: the drawing or the trace has no ink\n");
+  }
+  if (!a.trace_file.empty()) ink::save_json(trace, a.trace_file, false);
+  if (!a.svg.empty()) app::save_trace_svg(trace, intended, page.width_mm, page.height_mm, a.svg);
+}
+#endif
+
+int stream(const PlotArgs& a, const machine::Profile& profile,
+           const std::vector<pipeline::PageJob>& jobs, const plot::Page& page) {
   std::unique_ptr<link::Transport> transport;
 #ifdef PENSCRIPT_PLOT_HAS_VM
   vm::InProcessTransport* machine_vm = nullptr;
@@ -163,70 +160,24 @@ int stream(const PlotArgs& a, const machine::Profile& profile, const machine::Jo
   }
 #else
   if (a.vm) throw std::runtime_error("this build has no virtual machine (src/vm)");
-#endif
-  if (!transport) transport = std::make_unique<link::SerialPort>(a.port, a.baud);
-  link::StreamOptions so;
-  so.pen_up_z = machine::Transform(profile).z_steps(profile.pen.up_z_mm);
-  so.move_time_s = machine::move_times_s(job, profile);
-  link::Streamer streamer(*transport, so);
-  streamer.connect();
-  link::configure_machine(streamer, profile);  // before anything moves, on every connect
-  const link::MachineInfo& info = streamer.info();
-  std::fprintf(stderr, "connected: penscript %s, queue %ld, the profile's settings set\n",
-               info.version.empty() ? "(running, no banner)" : info.version.c_str(), info.capacity);
-  g_cancel = false;
-  std::signal(SIGINT, on_plot_interrupt);
-  int last_decile = -1;
-  const link::StreamResult r = streamer.run(
-      job,
-      [&](const link::Progress& p) {
-        const int decile = p.total ? static_cast<int>(10 * p.done / p.total) : 10;
-        if (decile == last_decile) return;
-        last_decile = decile;
-        std::fprintf(stderr, "%d%% (%zu/%zu moves, %.0f of %.0f mm drawn)\n", decile * 10, p.done,
-                     p.total, p.drawn_mm, p.total_draw_mm);
-      },
-      &g_cancel);
-  std::signal(SIGINT, SIG_DFL);
-  int code = 0;
-  if (r.outcome != link::StreamResult::Outcome::kDone) {
-    std::fprintf(stderr, "stopped at move %zu of %zu: %s\n", r.progress.done, r.progress.total,
-                 r.message.c_str());
-    code = r.outcome == link::StreamResult::Outcome::kCancelled ? 130 : 3;
-  }
-#ifdef PENSCRIPT_PLOT_HAS_VM
-  if (machine_vm) {
-    const ink::Ink trace = machine_vm->machine().trace();
-    std::fprintf(stderr, "done in %.0f s of machine time\n",
-                 static_cast<double>(machine_vm->machine().now_us()) * 1e-6);
-    if (ink::point_count(intended) > 0 && ink::point_count(trace) > 0) {
-      ink::DeviationOptions o;
-      o.sample_mm = 0.1;           // a whole page: coarser than the benchmark's 0.02 mm
-      o.keep_above_mm = INFINITY;  // no pictures of the large samples here
-      const ink::DeviationReport d = ink::measure_deviation(intended, trace, o);
-      std::fprintf(
-          stderr,
-          "deviation of the drawn trace from the drawing: mean %.3f mm, 95%% %.3f mm, max %.3f mm; "
-          "drawing to trace: max %.3f mm\n",
-          d.drawn_to_intended_mean_mm, d.drawn_to_intended_p95_mm, d.drawn_to_intended_max_mm,
-          d.intended_to_drawn_max_mm);
-    } else {
-      std::fprintf(stderr, "no deviation measured: the drawing or the trace has no ink\n");
-    }
-    if (!a.trace_file.empty()) ink::save_json(trace, a.trace_file, false);
-    if (!a.svg.empty()) {
-      machine::PreviewOptions po;
-      po.page_width_mm = page.width_mm;
-      po.page_height_mm = page.height_mm;
-      po.underlay = &intended;
-      ink::save_svg(machine::preview_svg(trace, nullptr, po), a.svg);
-    }
-  }
-#else
-  (void)intended;
   (void)page;
 #endif
-  return code;
+  if (!transport) transport = std::make_unique<link::SerialPort>(a.port, a.baud);
+  link::Streamer streamer(*transport, pipeline::stream_options(profile));
+  const link::MachineInfo info = pipeline::connect_machine(streamer, profile);
+  std::fprintf(stderr, "connected: penscript %s, queue %ld, the profile's settings set\n",
+               info.version.empty() ? "(running, no banner)" : info.version.c_str(), info.capacity);
+  pipeline::RunOptions ro;
+  ro.stop = &g_cancel;
+  PlotProgress report;
+  g_cancel = false;
+  std::signal(SIGINT, on_plot_interrupt);
+  pipeline::run_jobs(streamer, profile, jobs, ro, report);
+  std::signal(SIGINT, SIG_DFL);
+#ifdef PENSCRIPT_PLOT_HAS_VM
+  if (machine_vm) report_trace(a, machine_vm->machine(), jobs.front().intended, page);
+#endif
+  return report.code;
 }
 
 int run_plot(const PlotArgs& a) {
@@ -242,7 +193,7 @@ int run_plot(const PlotArgs& a) {
 
   const plot::Page page =
       a.page_file.empty() ? single_drawing_page(a) : plot::load_page(a.page_file);
-  EngineTextWriter writer;
+  pipeline::EngineTextWriter writer;
   const plot::Composition c = plot::compose(page, &writer);
   for (const std::string& n : c.notes) std::fprintf(stderr, "note: %s\n", n.c_str());
   std::fprintf(stderr,
@@ -253,34 +204,31 @@ int run_plot(const PlotArgs& a) {
                a.page_file.empty() ? a.order.c_str() : "per item");
   if (c.ink.strokes.empty()) throw std::runtime_error("nothing to draw");
 
-  machine::Job job;
+  std::vector<pipeline::PageJob> jobs;
   try {
-    job = machine::Transform(profile).build_job(c.ink);
-  } catch (const machine::BoundsError& e) {
+    jobs = pipeline::plan_jobs({c.ink}, profile);
+  } catch (const pipeline::PageBoundsError& e) {
     throw std::runtime_error(
         std::string(e.what()) +
         "; nothing was sent (move it with --at, shrink it with --scale or --fit)");
   }
+  const machine::Job& job = jobs.front().job;
   const machine::JobSummary s = job.summary();
   std::fprintf(stderr, "job: %zu moves, %.1f mm travel, about %.0f s on the machine\n", s.moves,
-               s.travel_mm, machine::job_time_s(job, profile));
+               s.travel_mm, jobs.front().estimate_s);
   if (!a.ink_file.empty()) ink::save_json(c.ink, a.ink_file, false);
   if (!a.gcode.empty()) {
     machine::GcodeExportOptions go;
     go.servo = a.servo;
-    write_file(a.gcode, machine::job_to_gcode(job, profile, go));
+    app::write_file(a.gcode, machine::job_to_gcode(job, profile, go));
   }
   if (a.dry_run) {
     if (!a.svg.empty()) {
-      machine::PreviewOptions po;
-      po.page_width_mm = page.width_mm;
-      po.page_height_mm = page.height_mm;
-      po.show_travel = a.show_travel;
-      ink::save_svg(machine::preview_svg(machine::job_to_ink(job), &job, po), a.svg);
+      app::save_preview_svg(job, page.width_mm, page.height_mm, a.show_travel, a.svg);
     }
     return 0;
   }
-  return stream(a, profile, job, c.ink, page);
+  return stream(a, profile, jobs, page);
 }
 
 const app::CommandRegistration kPlot{app::Command{

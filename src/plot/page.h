@@ -33,7 +33,7 @@ class TextWriter {
   virtual ink::Ink write(const TextBlock& block) = 0;
 };
 
-// penscript's own writer (apps/penscript/cmd_plot.cpp) asks synth::make_engine for the block's
+// penscript's own writer (pipeline/block_writer.h) asks synth::make_engine for the block's
 // engine and puts its lines one under the other, as written (no wrapping); this library does not
 // depend on any engine.
 

@@ -11,11 +11,13 @@ target_link_libraries(penscript_server_base PUBLIC SQLite::SQLite3 penscript_mac
                                             nlohmann_json::nlohmann_json penscript_warnings)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/session.cpp)
-  add_library(penscript_server server.cpp request_policy.cpp session.cpp drawing_library.cpp drawing_pages.cpp
-                              styles.cpp adapt_job.cpp)
+  add_library(penscript_server server.cpp request_policy.cpp http_json.cpp session.cpp job_plan.cpp
+                              job_worker.cpp machine_control.cpp z_fit_api.cpp drawing_library.cpp
+                              drawing_pages.cpp styles.cpp adapt_job.cpp)
   target_link_libraries(penscript_server PUBLIC penscript_server_base PkgConfig::HTTPLIB
                         nlohmann_json::nlohmann_json penscript_link penscript_vm penscript_text
-                        penscript_synth penscript_plot penscript_journal PRIVATE penscript_warnings)
+                        penscript_synth penscript_plot penscript_journal penscript_pipeline
+                        PRIVATE penscript_warnings)
 endif()
 
 if(BUILD_TESTING)

@@ -3,6 +3,7 @@
 #include <httplib.h>
 
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "api_error.h"
 #include "json_limits.h"
@@ -34,5 +35,14 @@ inline nlohmann::json parse_body(const httplib::Request& req) {
   if (!body.is_object()) throw ApiError(400, "the request body must be a JSON object");
   return body;
 }
+
+// A request's fields, checked: a missing or null field is `fallback`; a field of the wrong type, or
+// a number not finite or outside [lo, hi], is ApiError 400 naming it.
+double number(const nlohmann::json& body, const char* key, double fallback, double lo, double hi);
+std::string text_field(const nlohmann::json& body, const char* key, const std::string& fallback);
+bool flag(const nlohmann::json& body, const char* key, bool fallback);
+
+// Characters, not bytes: UTF-8 continuation bytes do not count.
+size_t utf8_length(const std::string& s);
 
 }  // namespace server

@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "server.h"
+#include "server_options.h"
 
 namespace server {
 
@@ -46,8 +46,10 @@ class Session {
   nlohmann::json resume_interrupted(const nlohmann::json& request);
   nlohmann::json discard_interrupted(const nlohmann::json& request);
 
- private:
+  // What it holds: session_impl.h, shared by the files of src/server that implement it.
   struct Impl;
+
+ private:
   std::unique_ptr<Impl> impl_;
 };
 
