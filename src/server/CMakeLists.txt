@@ -16,6 +16,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/session.cpp)
   target_link_libraries(penscript_server PUBLIC penscript_server_base PkgConfig::HTTPLIB
                         nlohmann_json::nlohmann_json penscript_link penscript_vm penscript_text
                         penscript_synth penscript_plot penscript_journal PRIVATE penscript_warnings)
+  # The whole-request deadline on every connection (deadline_server.h).
+  target_sources(penscript_server PRIVATE request_deadline.cpp deadline_stream.cpp
+                                          deadline_server.cpp)
 endif()
 
 if(BUILD_TESTING)
@@ -25,6 +28,8 @@ if(BUILD_TESTING)
   if(TARGET penscript_server)
     penscript_test(server_api_tests SOURCES tests/api_test.cpp tests/interrupted_test.cpp
                    tests/request_policy_test.cpp LIBS penscript_server)
+    penscript_test(server_deadline_tests SOURCES tests/request_deadline_test.cpp
+                   tests/deadline_stream_test.cpp LIBS penscript_server)
     penscript_test(server_drawing_tests SOURCES tests/drawing_api_test.cpp LIBS penscript_server)
     penscript_test(server_styles_api_tests SOURCES tests/styles_api_test.cpp LIBS penscript_server)
     # Whether the server must offer the network: a build with it that does not is a failure.
@@ -107,4 +112,5 @@ function(penscript_security_test name file timeout)
 endfunction()
 penscript_security_test(security_requests requests.test.mjs 180)
 penscript_security_test(security_starvation starvation.test.mjs 180)
+penscript_security_test(security_trickle trickle.test.mjs 180)
 penscript_security_test(security_cross_site cross_site.test.mjs 240)

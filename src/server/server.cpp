@@ -12,6 +12,7 @@
 #include "access_token.h"
 #include "adapt_job.h"
 #include "api_error.h"
+#include "deadline_server.h"
 #include "drawing_library.h"
 #include "event_hub.h"
 #include "http_json.h"
@@ -28,7 +29,7 @@ using nlohmann::json;
 struct Server::Impl {
   ServerOptions options;
   RequestPolicy policy;
-  httplib::Server http;
+  DeadlineServer http;  // every request must arrive within 10 s of its accept
   std::unique_ptr<Store> store;
   EventHub hub;
   std::unique_ptr<Session> session;
@@ -233,8 +234,7 @@ Server::Server(ServerOptions options) : impl_(std::make_unique<Impl>()) {
   d.http.set_keep_alive_max_count(1);
   d.http.set_read_timeout(d.options.socket_timeout_s, 0);
   d.http.set_write_timeout(d.options.socket_timeout_s, 0);
-  const size_t threads = d.options.worker_threads;
-  d.http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+  d.http.set_worker_threads(d.options.worker_threads);
   d.http.set_default_headers({
       {"Content-Security-Policy", "default-src 'self'; frame-ancestors 'none'"},
       {"X-Content-Type-Options", "nosniff"},

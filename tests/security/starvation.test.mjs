@@ -76,8 +76,8 @@ test('event streams and slow clients by the dozen leave Pause, Resume, Stop and 
   assert.ok(!streams[15].closed, 'the newest stream stays');
   assert.match(streams[15].data, /text\/event-stream/, 'and it is a stream');
 
-  // Slow clients are dropped within the socket timeout (5 s) of getting a worker; one that waited
-  // for a worker while the others held them all starts its 5 s later, so allow twice that.
+  // Slow clients are dropped within the socket timeout (5 s) of getting a worker, and by the
+  // request deadline (10 s from the accept) however long they waited for one; allow 12 s.
   for (let i = 0; i < 120 && !slow.every((h) => h.closed); ++i) await sleep(100);
   assert.ok(slow.every((h) => h.closed), `slow clients dropped: ${slow.filter((h) => h.closed).length} of ${slow.length}`);
   for (let i = 0; i < 100 && (await api(server, 'status')).json.busy; ++i) await sleep(100);
