@@ -47,16 +47,16 @@ function trickle(port) {
   return t;
 }
 
-test('100 connections trickling their headers delay a normal request by about the deadline at most', async () => {
+test('100 connections trickling their headers delay a normal request by about the deadline at most', async (t) => {
   const baseRss = rssKiB(server.child.pid);
   const started = Date.now();
   const tricklers = [];
   for (let i = 0; i < 100; ++i) tricklers.push(trickle(server.port));
-  for (let i = 0; i < 100 && !tricklers.every((t) => t.connected || t.closed); ++i) await sleep(50);
-  assert.ok(tricklers.every((t) => t.connected), 'all 100 connected');
+  for (let i = 0; i < 100 && !tricklers.every((c) => c.connected || c.closed); ++i) await sleep(50);
+  assert.ok(tricklers.every((c) => c.connected), 'all 100 connected');
   const ticker = setInterval(() => {
     if (Date.now() - started > TRICKLE_FOR_MS) return;
-    for (const t of tricklers) if (!t.closed) t.socket.write('x');
+    for (const c of tricklers) if (!c.closed) c.socket.write('x');
   }, 1000);
   try {
     await sleep(300);  // the tricklers are accepted, and hold every worker, before the request
@@ -68,14 +68,15 @@ test('100 connections trickling their headers delay a normal request by about th
               `the status waited ${waited} ms behind the tricklers (deadline ${DEADLINE_MS} ms)`);
 
     // Every trickler is ended by the server, within about the deadline of its connection.
-    for (let i = 0; i < 100 && !tricklers.every((t) => t.closed); ++i) await sleep(100);
-    const ended = tricklers.filter((t) => t.closed);
+    for (let i = 0; i < 100 && !tricklers.every((c) => c.closed); ++i) await sleep(100);
+    const ended = tricklers.filter((c) => c.closed);
     assert.equal(ended.length, 100, `tricklers ended: ${ended.length} of 100`);
-    const longest = Math.max(...ended.map((t) => t.closedAt - started));
+    const longest = Math.max(...ended.map((c) => c.closedAt - started));
+    t.diagnostic(`the status waited ${waited} ms; the last trickler was ended after ${longest} ms`);
     assert.ok(longest < DEADLINE_MS + SLACK_MS, `the last trickler was ended after ${longest} ms`);
   } finally {
     clearInterval(ticker);
-    for (const t of tricklers) t.socket.destroy();
+    for (const c of tricklers) c.socket.destroy();
   }
   await assertResponsive(server, 'after the tricklers');
   assertMemoryBounded(server, baseRss, 64, 'the tricklers');
