@@ -7,7 +7,7 @@
 
 set(PENSCRIPT_FUZZ_TARGETS
   firmware_core_fuzz ink_json_fuzz profile_fuzz svg_font_fuzz jhf_font_fuzz corpus_jsonl_fuzz
-  iam_ondb_fuzz unipen_fuzz gcode_reader_fuzz svg_reader_fuzz gcode_roundtrip_fuzz)
+  iam_ondb_fuzz unipen_fuzz gcode_reader_fuzz svg_reader_fuzz gcode_roundtrip_fuzz csv_fuzz)
 
 if(PENSCRIPT_FUZZ)
   function(penscript_fuzzer name)
@@ -26,6 +26,7 @@ if(PENSCRIPT_FUZZ)
   penscript_fuzzer(gcode_reader_fuzz penscript_plot)
   penscript_fuzzer(svg_reader_fuzz penscript_plot)
   penscript_fuzzer(gcode_roundtrip_fuzz penscript_machine penscript_plot)
+  penscript_fuzzer(csv_fuzz penscript_merge)
   # firmware_core_fuzz is firmware/core's own target (tests/fuzz_firmware.cpp).
   add_custom_target(penscript_fuzzers DEPENDS ${PENSCRIPT_FUZZ_TARGETS})
   return()
