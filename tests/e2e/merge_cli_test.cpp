@@ -18,17 +18,17 @@ namespace fs = std::filesystem;
 
 const std::string kData = std::string(PENSCRIPT_SOURCE_DIR) + "/tests/data/merge/";
 
-struct Run {
+struct Outcome {
   int code = -1;
   std::string err;
 };
 
 // penscript with `args`, its exit code and what it printed to stderr.
-Run penscript(const std::string& args, const fs::path& dir) {
+Outcome penscript(const std::string& args, const fs::path& dir) {
   const fs::path err = dir / "stderr.txt";
   const std::string cmd = std::string(PENSCRIPT_BIN) + " " + args + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
-  Run r;
+  Outcome r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   std::ifstream in(err);
   std::ostringstream s;
@@ -46,11 +46,12 @@ fs::path scratch(const std::string& name) {
 
 TEST(MergeCli, TheExampleMakesAPreviewAndADocumentPerRow) {
   const fs::path dir = scratch("example");
-  const Run r = penscript("merge --template " + kData + "address.txt --data " + kData +
-                              "guests.csv --format envelope-c6 --return-address " + kData +
-                              "sender.txt --engine font --seed 7 --svg " + (dir / "svg").string() +
-                              " --json " + (dir / "docs.json").string(),
-                          dir);
+  const Outcome r =
+      penscript("merge --template " + kData + "address.txt --data " + kData +
+                    "guests.csv --format envelope-c6 --return-address " + kData +
+                    "sender.txt --engine font --seed 7 --svg " + (dir / "svg").string() +
+                    " --json " + (dir / "docs.json").string(),
+                dir);
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* svg : {"row-1.svg", "row-2.svg", "row-3.svg"}) {
     EXPECT_GT(fs::file_size(dir / "svg" / svg), 1000u) << svg;
@@ -72,7 +73,7 @@ TEST(MergeCli, ABadMergeNamesEveryBadRowAndWritesNothing) {
     csv << "name,street,extra,city,postcode\nAda,1 St,,London,N1\n,2 St,,Paris,75001\n"
            "Alan,3 St,,,SK9\n";
   }
-  const Run r =
+  const Outcome r =
       penscript("merge --template " + kData + "address.txt --data " + (dir / "bad.csv").string() +
                     " --format envelope-c6 --engine font --svg " + (dir / "svg").string() +
                     " --json " + (dir / "docs.json").string(),
@@ -87,10 +88,10 @@ TEST(MergeCli, ABadMergeNamesEveryBadRowAndWritesNothing) {
 
 TEST(MergeCli, AnEnvelopeTheBedCannotTakeIsRefusedNamingBothSizes) {
   const fs::path dir = scratch("bed");
-  const Run r = penscript("merge --template " + kData + "address.txt --data " + kData +
-                              "guests.csv --format envelope-dl --engine font --json " +
-                              (dir / "docs.json").string(),
-                          dir);
+  const Outcome r = penscript("merge --template " + kData + "address.txt --data " + kData +
+                                  "guests.csv --format envelope-dl --engine font --json " +
+                                  (dir / "docs.json").string(),
+                              dir);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("220 x 110 mm"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "docs.json"));
