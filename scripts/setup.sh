@@ -11,6 +11,7 @@ APT_PACKAGES=(
   libtorch-dev libopenblas0-openmp libeigen3-dev
   hershey-fonts-data wamerican
   libexpat1-dev
+  libpqxx-dev postgresql
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
 
 )

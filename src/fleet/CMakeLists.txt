@@ -1,0 +1,52 @@
+# The job queue a fleet of machines shares (issue 24): SQLite for one computer, PostgreSQL for
+# several, behind one interface (queue.h).
+find_package(SQLite3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PQXX REQUIRED IMPORTED_TARGET libpqxx)
+add_library(penscript_fleet open_queue.cpp states.cpp schema.cpp sql_queue.cpp sqlite_db.cpp
+                            postgres_db.cpp)
+target_include_directories(penscript_fleet PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(penscript_fleet PUBLIC nlohmann_json::nlohmann_json
+                                      PRIVATE SQLite::SQLite3 PkgConfig::PQXX penscript_warnings)
+
+if(BUILD_TESTING)
+  # PostgreSQL's server programs, for a throwaway server per test run: Debian's, never another
+  # pg_ctl found first on the PATH.
+  file(GLOB penscript_pg_initdbs /usr/lib/postgresql/*/bin/initdb)
+  list(SORT penscript_pg_initdbs COMPARE NATURAL)
+  list(POP_BACK penscript_pg_initdbs penscript_pg_initdb)
+  set(pg_dir ${CMAKE_CURRENT_BINARY_DIR}/pg-fixture)
+  set(pg_script ${CMAKE_CURRENT_SOURCE_DIR}/tests/pg_server.sh)
+
+  set(fleet_test_sources tests/queue_test.cpp tests/sqlite_queue_test.cpp
+                         tests/postgres_restart_test.cpp tests/backends.cpp
+                         tests/lsan_suppressions.cpp)
+  foreach(src IN LISTS fleet_test_sources)
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
+      message(FATAL_ERROR "fleet_tests: ${src} does not exist")
+    endif()
+  endforeach()
+  add_executable(fleet_tests ${fleet_test_sources})
+  target_compile_definitions(fleet_tests PRIVATE FLEET_PG_DIR="${pg_dir}"
+                                                 FLEET_PG_SCRIPT="${pg_script}"
+                                                 FLEET_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  target_link_libraries(fleet_tests PRIVATE penscript_fleet SQLite::SQLite3 PkgConfig::PQXX
+                                            GTest::gtest_main GTest::gmock Threads::Threads
+                                            penscript_warnings)
+  # The same cases on both stores; the PostgreSQL ones need the server the fixture starts.
+  gtest_discover_tests(fleet_tests TEST_FILTER "Sqlite*:QueueUrl*" DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS fleet ENVIRONMENT "${PENSCRIPT_TEST_TOOLS_ENV}")
+  if(penscript_pg_initdb)
+    get_filename_component(pg_bin ${penscript_pg_initdb} DIRECTORY)
+    add_test(NAME fleet_postgres_start COMMAND bash ${pg_script} start ${pg_dir} ${pg_bin})
+    add_test(NAME fleet_postgres_stop COMMAND bash ${pg_script} destroy ${pg_dir} ${pg_bin})
+    set_tests_properties(fleet_postgres_start PROPERTIES FIXTURES_SETUP fleet_postgres LABELS fleet)
+    set_tests_properties(fleet_postgres_stop PROPERTIES FIXTURES_CLEANUP fleet_postgres LABELS fleet)
+    gtest_discover_tests(fleet_tests TEST_FILTER "Postgres*" DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS fleet FIXTURES_REQUIRED fleet_postgres
+                                    ENVIRONMENT "${PENSCRIPT_TEST_TOOLS_ENV}")
+  else()
+    penscript_tool_missing_test(NAME fleet_postgres_tests TOOL "PostgreSQL server (initdb)"
+                                HINT "apt-get install postgresql" LABELS fleet)
+  endif()
+endif()
