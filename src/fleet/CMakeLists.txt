@@ -4,7 +4,7 @@ find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PQXX REQUIRED IMPORTED_TARGET libpqxx)
 add_library(penscript_fleet open_queue.cpp states.cpp schema.cpp sql_queue.cpp sqlite_db.cpp
-                            postgres_db.cpp)
+                            postgres_db.cpp batch_files.cpp queue_view.cpp)
 target_include_directories(penscript_fleet PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(penscript_fleet PUBLIC nlohmann_json::nlohmann_json
                                       PRIVATE SQLite::SQLite3 PkgConfig::PQXX penscript_warnings)
@@ -20,7 +20,8 @@ if(BUILD_TESTING)
 
   set(fleet_test_sources tests/queue_test.cpp tests/sqlite_queue_test.cpp
                          tests/postgres_restart_test.cpp tests/backends.cpp
-                         tests/lsan_suppressions.cpp)
+                         tests/lsan_suppressions.cpp tests/batch_files_test.cpp
+                         tests/queue_view_test.cpp)
   foreach(src IN LISTS fleet_test_sources)
     if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
       message(FATAL_ERROR "fleet_tests: ${src} does not exist")
@@ -34,7 +35,7 @@ if(BUILD_TESTING)
                                             GTest::gtest_main GTest::gmock Threads::Threads
                                             penscript_warnings)
   # The same cases on both stores; the PostgreSQL ones need the server the fixture starts.
-  gtest_discover_tests(fleet_tests TEST_FILTER "Sqlite*:QueueUrl*" DISCOVERY_TIMEOUT 60
+  gtest_discover_tests(fleet_tests TEST_FILTER "-Postgres*" DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS fleet ENVIRONMENT "${PENSCRIPT_TEST_TOOLS_ENV}")
   if(penscript_pg_initdb)
     get_filename_component(pg_bin ${penscript_pg_initdb} DIRECTORY)
