@@ -1,5 +1,6 @@
 #include "fleet/sql_queue.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "fleet/schema.h"
@@ -214,14 +215,15 @@ class SqlQueue : public Queue {
     Reaped out;
     write([&](Tx& tx) {
       out = Reaped{};
+      // One UPDATE that tests the heartbeat again on the row it changes, so a machine that
+      // claimed a moment ago (its heartbeat fresh, committed after this began) is not marked.
       const Rows silent = tx.exec(
-          "SELECT name FROM queue_machines WHERE offline = 0 AND last_heartbeat_ms <= " + now_ +
-              " - CAST($1 AS BIGINT) ORDER BY name",
+          "UPDATE queue_machines SET offline = 1 WHERE offline = 0 AND last_heartbeat_ms <= " +
+              now_ + " - CAST($1 AS BIGINT) RETURNING name",
           {timeout_ms});
-      for (const Row& r : silent) {
-        const std::string name = r.at(0).value_or("");
-        out.machines.push_back(name);
-        tx.exec("UPDATE queue_machines SET offline = 1 WHERE name = $1", {name});
+      for (const Row& r : silent) out.machines.push_back(r.at(0).value_or(""));
+      std::sort(out.machines.begin(), out.machines.end());
+      for (const std::string& name : out.machines) {
         for (const Row& j :
              tx.exec("UPDATE queue_jobs SET state = 'waiting', machine = NULL,"
                      " claimed_ms = NULL, updated_ms = " +
