@@ -21,6 +21,15 @@ if(TARGET penscript_vm AND TARGET penscript_link)
   target_link_libraries(faults_wall_bench PRIVATE penscript_bench_faults penscript_warnings)
 endif()
 
+# The fleet queue's claim rate with many workers (issue 24), on SQLite and PostgreSQL.
+if(TARGET penscript_fleet)
+  add_executable(queue_claims_bench queue_claims.cpp)
+  target_compile_definitions(queue_claims_bench PRIVATE
+    QUEUE_BENCH_TMP="${CMAKE_CURRENT_BINARY_DIR}/queue-bench"
+    QUEUE_BENCH_PG_SCRIPT="${PROJECT_SOURCE_DIR}/src/fleet/tests/pg_server.sh")
+  target_link_libraries(queue_claims_bench PRIVATE penscript_fleet Threads::Threads penscript_warnings)
+endif()
+
 # The benchmarks run the virtual machine; the deviation measure is ink's (src/ink/deviation.h).
 if(TARGET penscript_vm AND TARGET penscript_link AND TARGET penscript_text AND TARGET penscript_synth
    AND TARGET penscript_journal)
