@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <set>
 #include <thread>
 
@@ -29,6 +30,12 @@ class QueueTest : public ::testing::TestWithParam<Backend> {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     url_ = testing::fresh_url(GetParam(), info->name());
     q_ = open_queue(url_);
+  }
+  void TearDown() override {
+    q_.reset();
+    if (GetParam() == Backend::sqlite)
+      for (const char* suffix : {"", "-wal", "-shm"})
+        std::remove((url_.substr(7) + suffix).c_str());
   }
 
   std::vector<NewJob> docs(int n) {
