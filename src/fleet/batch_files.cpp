@@ -51,7 +51,13 @@ std::vector<NewJob> jobs_from_documents(const std::string& name, const std::stri
   } catch (const nlohmann::json::exception& e) {
     throw QueueError("queue: " + name + " is not valid JSON (" + e.what() + ")");
   }
-  if (!all.is_array()) throw QueueError("queue: " + name + " must hold a JSON array of documents");
+  // `penscript merge --json` writes {"penscript": "documents", "version": 1, "documents": [...]}.
+  if (all.is_object() && all.value("penscript", "") == "documents" && all.contains("documents"))
+    all = nlohmann::json(all["documents"]);
+  if (!all.is_array())
+    throw QueueError("queue: " + name +
+                     " must hold a JSON array of documents, or a documents file "
+                     "({\"penscript\": \"documents\", \"documents\": [...]})");
   std::vector<NewJob> jobs;
   for (size_t i = 0; i < all.size(); ++i) {
     const nlohmann::json& doc = all[i];

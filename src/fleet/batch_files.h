@@ -1,7 +1,7 @@
 // The files `penscript queue add` reads into one batch: a plain text file is one document with
 // default options ({"text": ...}); a documents file is a JSON array of document objects, each
 // stored as given (another part of penscript writes them: the text with page and engine options
-// and perhaps a seed).
+// and perhaps a seed), or the documents file `penscript merge --json` writes.
 #pragma once
 #include <string>
 #include <vector>

@@ -31,6 +31,15 @@ TEST(BatchFiles, DocumentsKeepTheirFieldsTitleAndSeed) {
   EXPECT_EQ(jobs[1].title, "docs.json document 2");
 }
 
+TEST(BatchFiles, MergeDocumentsFileIsRead) {
+  const std::vector<NewJob> jobs = jobs_from_documents(
+      "merge.json",
+      R"({"penscript":"documents","version":1,"documents":[{"title":"row 1","text":"Ada","seed":9}]})");
+  ASSERT_EQ(jobs.size(), 1u);
+  EXPECT_EQ(jobs[0].title, "row 1");
+  EXPECT_EQ(jobs[0].seed, 9);
+}
+
 TEST(BatchFiles, BadDocumentsFileSaysWhy) {
   auto refusal = [](const std::string& text) {
     try {
