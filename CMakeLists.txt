@@ -32,7 +32,7 @@ find_package(Threads REQUIRED)
 set(PENSCRIPT_PARTS
   firmware/core
   src/ink src/text src/synth src/merge src/machine src/journal src/link src/vm src/plot src/pipeline
-  src/server
+  src/server src/fleet
   firmware/rp2040
   hardware
   bench
