@@ -1,9 +1,8 @@
 add_library(penscript_machine profile.cpp job.cpp job_json.cpp job_time.cpp transform.cpp gcode_export.cpp resume.cpp
                               preview.cpp shaping.cpp)
 target_include_directories(penscript_machine PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-target_compile_definitions(penscript_machine PRIVATE PENSCRIPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(penscript_machine PUBLIC penscript_ink nlohmann_json::nlohmann_json
-                                        PRIVATE penscript_warnings)
+                                        PRIVATE penscript_paths penscript_warnings)
 
 if(BUILD_TESTING)
   penscript_test(machine_tests SOURCES tests/profile_test.cpp tests/transform_test.cpp

@@ -1,10 +1,11 @@
 #include "profile.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "paths/data_dir.h"
 
 namespace machine {
 
@@ -235,13 +236,8 @@ std::string profile_to_json(const Profile& p) {
   return doc.dump(2);
 }
 
-std::string data_dir() {
-  if (const char* env = std::getenv("PENSCRIPT_DATA"); env && *env) return env;
-  return PENSCRIPT_SOURCE_DIR;
-}
-
 Profile default_profile() {
-  return load_profile(data_dir() + "/profiles/default.json");
+  return load_profile(paths::data_dir() + "/profiles/default.json");
 }
 
 }  // namespace machine

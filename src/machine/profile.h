@@ -77,10 +77,7 @@ struct Profile {
 Profile parse_profile(const std::string& json_text);  // throws ProfileError naming the bad key
 Profile load_profile(const std::string& path);        // throws ProfileError
 std::string profile_to_json(const Profile& profile);
-// The shipped default: profiles/default.json, found through data_dir().
+// The shipped default: profiles/default.json, found through paths::data_dir().
 Profile default_profile();
-// Where penscript's data (profiles/, data/, models/, web/) lives: $PENSCRIPT_DATA or the source
-// tree.
-std::string data_dir();
 
 }  // namespace machine

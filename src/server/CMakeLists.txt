@@ -15,7 +15,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/session.cpp)
                               styles.cpp adapt_job.cpp)
   target_link_libraries(penscript_server PUBLIC penscript_server_base PkgConfig::HTTPLIB
                         nlohmann_json::nlohmann_json penscript_link penscript_vm penscript_text
-                        penscript_synth penscript_plot penscript_journal PRIVATE penscript_warnings)
+                        penscript_synth penscript_plot penscript_journal penscript_paths
+                        PRIVATE penscript_warnings)
 endif()
 
 if(BUILD_TESTING)

@@ -10,7 +10,7 @@
 #include "event_hub.h"
 #include "http_json.h"
 #include "ink/ink_json.h"
-#include "machine/profile.h"
+#include "paths/data_dir.h"
 #include "samples.h"
 #include "store.h"
 #include "synth/engine.h"
@@ -70,7 +70,7 @@ std::string api_style(const std::string& style, const std::string& engine) {
                    "a style is given by its name over the API (letters, digits, '-' and '_'), "
                    "not as a file; file paths are for the command line");
   }
-  const fs::path dir = fs::path(machine::data_dir()) / "models" / "styles";
+  const fs::path dir = fs::path(paths::data_dir()) / "models" / "styles";
   for (const char* ext : {".psstyle", ".json"}) {
     const fs::path file = dir / (style + ext);
     std::error_code ec;

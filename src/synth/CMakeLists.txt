@@ -1,4 +1,11 @@
 # Handwriting engines: each in its own folder and library; penscript_synth is the registry over them.
+
+# The Engine interface alone (engine.h, header-only), for a stage that writes through any engine
+# without choosing one (src/text).
+add_library(penscript_synth_engine INTERFACE)
+target_include_directories(penscript_synth_engine INTERFACE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(penscript_synth_engine INTERFACE penscript_ink)
+
 foreach(engine font corpus rnn)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${engine}/CMakeLists.txt)
     if(engine STREQUAL "rnn" AND NOT PENSCRIPT_TORCH)
@@ -10,7 +17,7 @@ endforeach()
 
 add_library(penscript_synth engines.cpp caching_engine.cpp)
 target_include_directories(penscript_synth PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(penscript_synth PUBLIC penscript_ink PRIVATE penscript_warnings)
+target_link_libraries(penscript_synth PUBLIC penscript_synth_engine PRIVATE penscript_warnings)
 if(TARGET penscript_font)
   target_compile_definitions(penscript_synth PRIVATE PENSCRIPT_HAVE_FONT)
   target_link_libraries(penscript_synth PUBLIC penscript_font)

@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "jhf_font.h"
-#include "machine/profile.h"
+#include "paths/data_dir.h"
 #include "svg_font.h"
 
 namespace synth::font {
@@ -58,7 +58,7 @@ std::vector<std::shared_ptr<const Font>> load_font_dir(const std::string& dir) {
 const std::vector<std::shared_ptr<const Font>>& shipped_fonts() {
   static std::once_flag once;
   static std::vector<std::shared_ptr<const Font>> fonts;
-  std::call_once(once, [] { fonts = load_font_dir(machine::data_dir() + "/data/fonts"); });
+  std::call_once(once, [] { fonts = load_font_dir(paths::data_dir() + "/data/fonts"); });
   return fonts;
 }
 

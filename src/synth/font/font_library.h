@@ -1,5 +1,5 @@
 // The fonts the product ships: data/fonts/hershey/*.jhf and data/fonts/svg/*.svg under
-// machine::data_dir(), each parsed and normalized once per process.
+// paths::data_dir(), each parsed and normalized once per process.
 #pragma once
 #include <memory>
 #include <string>

@@ -10,9 +10,9 @@ add_library(penscript_rnn model_file.cpp layout.cpp dataset.cpp corpus_lines.cpp
                          adapt_options.cpp adapt_wire.cpp adapt_process.cpp torch_helper.cpp
                          rnn_engine.cpp)
 target_include_directories(penscript_rnn PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(penscript_rnn PUBLIC penscript_ink penscript_corpus penscript_machine
+target_link_libraries(penscript_rnn PUBLIC penscript_ink penscript_corpus
                                            nlohmann_json::nlohmann_json
-                                    PRIVATE Eigen3::Eigen penscript_warnings)
+                                    PRIVATE Eigen3::Eigen penscript_paths penscript_warnings)
 # Where penscript-torch is when it is neither named by PENSCRIPT_TORCH_HELPER nor beside the
 # running executable (a test binary in a subfolder of the build): torch_helper.h.
 target_compile_definitions(penscript_rnn

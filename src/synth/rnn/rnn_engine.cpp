@@ -5,7 +5,7 @@
 #include <map>
 #include <mutex>
 
-#include "machine/profile.h"
+#include "paths/data_dir.h"
 #include "synth/rnn/line_ink.h"
 #include "synth/rnn/sampler.h"
 #include "synth/rnn/style.h"
@@ -142,7 +142,7 @@ class RnnEngine : public Engine {
 }  // namespace
 
 std::string default_model_path() {
-  return machine::data_dir() + "/models/handwriting.psrnn";
+  return paths::data_dir() + "/models/handwriting.psrnn";
 }
 
 std::unique_ptr<Engine> make_rnn_engine() {

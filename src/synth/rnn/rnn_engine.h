@@ -8,7 +8,7 @@
 
 namespace synth::rnn {
 
-// The shipped model's path: machine::data_dir() + "/models/handwriting.psrnn".
+// The shipped model's path: paths::data_dir() + "/models/handwriting.psrnn".
 std::string default_model_path();
 
 // Throws ModelError (a std::runtime_error) with a clear message if the model file is missing, of

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "ink/ink_json.h"
-#include "machine/profile.h"
+#include "paths/data_dir.h"
 #include "synth/corpus/corpus.h"
 
 namespace synth::rnn {
@@ -14,7 +14,7 @@ namespace synth::rnn {
 namespace fs = std::filesystem;
 
 std::string styles_dir() {
-  return machine::data_dir() + "/models/styles";
+  return paths::data_dir() + "/models/styles";
 }
 
 std::vector<std::string> style_names() {
