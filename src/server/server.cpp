@@ -15,7 +15,7 @@
 #include "drawing_library.h"
 #include "event_hub.h"
 #include "http_json.h"
-#include "machine/profile.h"
+#include "paths/data_dir.h"
 #include "request_policy.h"
 #include "session.h"
 #include "store.h"
@@ -213,7 +213,7 @@ void Server::Impl::routes() {
 
 Server::Server(ServerOptions options) : impl_(std::make_unique<Impl>()) {
   impl_->options = std::move(options);
-  if (impl_->options.web_root.empty()) impl_->options.web_root = machine::data_dir() + "/web";
+  if (impl_->options.web_root.empty()) impl_->options.web_root = paths::data_dir() + "/web";
   impl_->store = std::make_unique<Store>(impl_->options.database);
   impl_->session = std::make_unique<Session>(impl_->options, *impl_->store, impl_->hub);
   impl_->adapt = std::make_unique<AdaptJob>(*impl_->store, impl_->hub);
