@@ -1,9 +1,9 @@
 # The link to the firmware: serial ports and the flow-controlled streamer (docs/protocol.md).
 add_library(penscript_link protocol.cpp posix_io.cpp serial_port.cpp streamer.cpp
             job_run.cpp machine_settings.cpp rtt_estimator.cpp)
-target_include_directories(penscript_link PUBLIC ${PROJECT_SOURCE_DIR}/src
-                           PRIVATE ${PROJECT_SOURCE_DIR})  # firmware/core/crc32.h (header only)
-# The firmware core's settings table (firmware/core/settings.h) formats the settings the host pushes.
+target_include_directories(penscript_link PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# The host/firmware contract (firmware/core/host_contract.h): the CRC of every line, and the
+# settings table that formats the settings the host pushes.
 target_link_libraries(penscript_link PUBLIC penscript_machine
                       PRIVATE penscript_firmware_core penscript_warnings)
 
@@ -11,5 +11,5 @@ if(BUILD_TESTING)
   penscript_test(link_tests SOURCES tests/protocol_test.cpp tests/streamer_test.cpp
                  tests/rtt_estimator_test.cpp tests/recovery_test.cpp
                  tests/serial_port_test.cpp tests/pty_pair.cpp LIBS penscript_link)
-  target_include_directories(link_tests PRIVATE ${PROJECT_SOURCE_DIR})  # firmware/core/crc32.h
+  target_link_libraries(link_tests PRIVATE penscript_firmware_core)  # the fake firmware's CRC
 endif()

@@ -6,8 +6,7 @@
 #include <set>
 #include <sstream>
 
-#include "firmware/core/protocol.h"
-#include "firmware/core/settings.h"
+#include "firmware/core/host_contract.h"
 
 namespace penscript::link {
 

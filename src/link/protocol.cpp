@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "firmware/core/crc32.h"  // the firmware's own code: the same CRC by construction
+#include "firmware/core/host_contract.h"  // fw::crc32: the same CRC by construction
 
 namespace penscript::link {
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "firmware/core/config.h"
+#include "firmware/core/host_contract.h"
 
 namespace machine {
 

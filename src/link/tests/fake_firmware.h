@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "firmware/core/crc32.h"
+#include "firmware/core/host_contract.h"
 #include "link/transport.h"
 
 namespace link_test {
