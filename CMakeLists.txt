@@ -31,7 +31,7 @@ find_package(Threads REQUIRED)
 # parts of the system can grow independently.
 set(PENSCRIPT_PARTS
   firmware/core
-  src/paths src/ink src/text src/synth src/machine src/journal src/link src/vm src/plot src/server
+  src/paths src/ink src/svg src/text src/synth src/machine src/journal src/link src/vm src/plot src/server
   firmware/rp2040
   hardware
   bench

@@ -24,7 +24,7 @@ if(PENSCRIPT_FUZZ)
   penscript_fuzzer(iam_ondb_fuzz penscript_corpus)
   penscript_fuzzer(unipen_fuzz penscript_corpus)
   penscript_fuzzer(gcode_reader_fuzz penscript_plot)
-  penscript_fuzzer(svg_reader_fuzz penscript_plot)
+  penscript_fuzzer(svg_reader_fuzz penscript_svg)
   penscript_fuzzer(gcode_roundtrip_fuzz penscript_machine penscript_plot)
   # firmware_core_fuzz is firmware/core's own target (tests/fuzz_firmware.cpp).
   add_custom_target(penscript_fuzzers DEPENDS ${PENSCRIPT_FUZZ_TARGETS})

@@ -3,7 +3,7 @@
 # Pico firmware) and builds the fuzz targets into <dir>/bin. -fsanitize=fuzzer-no-link on every
 # library gives libFuzzer coverage of the parsers themselves; ASan and UBSan come from
 # PENSCRIPT_SANITIZE. -O1 with assertions kept: fast enough, and an assert is a finding.
-set(parts "firmware/core;src/ink;src/machine;src/synth;src/plot;fuzz")
+set(parts "firmware/core;src/paths;src/ink;src/svg;src/machine;src/synth;src/plot;fuzz")
 execute_process(
   COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${BUILD} -G Ninja
           -DCMAKE_C_COMPILER=${CLANG} -DCMAKE_CXX_COMPILER=${CLANGXX}

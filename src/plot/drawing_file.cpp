@@ -33,7 +33,7 @@ Drawing read_drawing(const std::string& content, Drawing::Kind kind,
   Drawing d;
   d.kind = kind;
   if (kind == Drawing::Kind::kSvg) {
-    SvgReading r = read_svg(content, options.svg);
+    svg::SvgReading r = svg::read_svg(content, options.svg);
     d.ink = std::move(r.ink);
     d.width_mm = r.width_mm;
     d.height_mm = r.height_mm;
@@ -50,7 +50,7 @@ Drawing load_drawing(const std::string& path, const DrawingOptions& options) {
   std::string head;
   {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw SvgError("cannot read " + path, 0);
+    if (!in) throw svg::SvgError("cannot read " + path, 0);
     head.resize(256);
     in.read(&head[0], static_cast<std::streamsize>(head.size()));
     head.resize(static_cast<size_t>(in.gcount()));
@@ -58,7 +58,7 @@ Drawing load_drawing(const std::string& path, const DrawingOptions& options) {
   Drawing d;
   d.kind = drawing_kind(path, head);
   if (d.kind == Drawing::Kind::kSvg) {
-    SvgReading r = load_svg(path, options.svg);
+    svg::SvgReading r = svg::load_svg(path, options.svg);
     d.ink = std::move(r.ink);
     d.width_mm = r.width_mm;
     d.height_mm = r.height_mm;

@@ -6,12 +6,12 @@
 
 #include "gcode_reader.h"
 #include "ink/ink.h"
-#include "svg_reader.h"
+#include "svg/svg_reader.h"
 
 namespace plot {
 
 struct DrawingOptions {
-  SvgReadOptions svg;
+  svg::SvgReadOptions svg;
   GcodeOptions gcode;
 };
 
@@ -24,11 +24,11 @@ struct Drawing {
 };
 
 Drawing::Kind drawing_kind(const std::string& path, const std::string& content);
-// A drawing already in memory (an upload): throws SvgError or GcodeError, the message without a
-// file name.
+// A drawing already in memory (an upload): throws svg::SvgError or GcodeError, the message without
+// a file name.
 Drawing read_drawing(const std::string& content, Drawing::Kind kind,
                      const DrawingOptions& options = {});
-// Throws SvgError or GcodeError with the path in the message.
+// Throws svg::SvgError or GcodeError with the path in the message.
 Drawing load_drawing(const std::string& path, const DrawingOptions& options = {});
 
 }  // namespace plot

@@ -9,7 +9,8 @@
 #include <optional>
 #include <sstream>
 
-#include "flatten.h"
+#include "geometry.h"
+#include "svg/flatten.h"
 
 namespace plot {
 
@@ -342,7 +343,7 @@ class Reader {
     }
     // Same start and end angle: the sweep is a full turn (the I/J form's full circle).
     std::vector<Vec2> path;
-    flatten_circular_arc(centre, radius, a0, sweep, options_.arc_tolerance_mm, path);
+    svg::flatten_circular_arc(centre, radius, a0, sweep, options_.arc_tolerance_mm, path);
     path.pop_back();  // the last point is the target, exactly
     move(target, z_given, path);
   }

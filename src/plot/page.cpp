@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "affine.h"
+#include "geometry.h"
 
 namespace plot {
 

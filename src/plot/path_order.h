@@ -5,7 +5,7 @@
 #pragma once
 #include <cstddef>
 
-#include "flatten.h"
+#include "geometry.h"
 #include "ink/ink.h"
 
 namespace plot {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "affine.h"
+#include "geometry.h"
 
 namespace plot {
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "flatten.h"
+#include "geometry.h"
 #include "ink/ink.h"
 
 namespace plot {

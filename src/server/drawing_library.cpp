@@ -80,7 +80,7 @@ plot::Drawing read_or_refuse(const std::string& name, const std::string& content
                              plot::Drawing::Kind kind, const plot::DrawingOptions& options) {
   try {
     return plot::read_drawing(content, kind, options);
-  } catch (const plot::SvgError& e) {
+  } catch (const svg::SvgError& e) {
     throw ApiError(400, name + ": " + e.what(), e.line);
   } catch (const plot::GcodeError& e) {
     throw ApiError(400, name + ": " + web_wording(e.what()), e.line);

@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "paths/data_dir.h"
 #include "synth/font/font_library.h"
 #include "synth/font/jhf_font.h"
 #include "synth/font/svg_font.h"
@@ -131,6 +132,35 @@ TEST(ShippedFonts, EveryPrintableAsciiCharacterHasStrokes) {
     ASSERT_NE(f->find(' '), nullptr) << f->name;
     EXPECT_GT(f->find(' ')->advance, 0.2) << f->name;
   }
+}
+
+// Glyphs pinned point for point (font units, y down): a curve cut into its pieces and a dot, a
+// stroke from a point to itself, which must survive reading.
+TEST(ShippedFonts, GlyphsReadPointForPoint) {
+  const std::string dir = paths::data_dir() + "/data/fonts/svg/";
+  const Font tech = load_svg_font(dir + "EMSTech.svg");
+  const Glyph* cedilla =
+      tech.find(U'\u00B8');  // M391.0 15.8C384.03 -57.88 455.97 -137.54 312.15 -123.18
+  ASSERT_NE(cedilla, nullptr);
+  EXPECT_DOUBLE_EQ(cedilla->advance, 747);
+  ASSERT_EQ(cedilla->strokes.size(), 1u);
+  const Polyline& curve = cedilla->strokes[0];
+  ASSERT_EQ(curve.size(), 33u);  // the move and 32 pieces
+  EXPECT_DOUBLE_EQ(curve[0].x, 391);
+  EXPECT_DOUBLE_EQ(curve[0].y, -15.8);
+  EXPECT_DOUBLE_EQ(curve[16].x, 402.89389499999999);
+  EXPECT_DOUBLE_EQ(curve[16].y, 86.706039500000003);
+  EXPECT_DOUBLE_EQ(curve[32].x, 312.15494);
+  EXPECT_DOUBLE_EQ(curve[32].y, 123.18363);
+
+  const Font invite = load_svg_font(dir + "EMSInvite.svg");
+  const Glyph* m = invite.find('M');
+  ASSERT_NE(m, nullptr);
+  ASSERT_EQ(m->strokes.size(), 4u);
+  ASSERT_EQ(m->strokes[1].size(), 2u);
+  EXPECT_DOUBLE_EQ(m->strokes[1][0].x, 1316.7);
+  EXPECT_DOUBLE_EQ(m->strokes[1][1].x, 1316.7);
+  EXPECT_DOUBLE_EQ(m->strokes[1][1].y, -813);
 }
 
 TEST(ShippedFonts, FindByNameIgnoresCaseAndListsNamesOnError) {

@@ -9,7 +9,7 @@
 
 #include <string>
 
-namespace plot {
+namespace svg {
 
 const std::string* XmlElement::attribute(const std::string& key) const {
   for (const auto& [k, v] : attributes) {
@@ -119,4 +119,4 @@ std::unique_ptr<XmlElement> parse_xml(const std::string& text, const XmlLimits& 
   return std::move(b.root);
 }
 
-}  // namespace plot
+}  // namespace svg

@@ -5,7 +5,7 @@
 
 #include "flatten.h"
 
-namespace plot {
+namespace svg {
 
 // x' = a x + c y + e, y' = b x + d y + f (SVG's matrix(a b c d e f)).
 struct Affine {
@@ -33,4 +33,4 @@ struct TransformError : std::invalid_argument {
 // Parses an SVG transform list; throws TransformError saying what is wrong.
 Affine parse_transform(const std::string& text);
 
-}  // namespace plot
+}  // namespace svg

@@ -1,4 +1,4 @@
-#include "plot/affine.h"
+#include "svg/affine.h"
 
 #include <gtest/gtest.h>
 
@@ -6,9 +6,9 @@
 
 namespace {
 
-using plot::Affine;
-using plot::parse_transform;
-using plot::Vec2;
+using svg::Affine;
+using svg::parse_transform;
+using svg::Vec2;
 
 void expect_maps(const Affine& m, Vec2 from, Vec2 to) {
   const Vec2 p = m.apply(from);
@@ -42,7 +42,7 @@ TEST(Transform, MalformedListsAreRefused) {
   for (const char* bad :
        {"translate(1 2 3)", "rotate(1 2)", "scale()", "matrix(1 2 3)", "translate(1", "spin(3)",
         "translate 1 2", "scale(a)", "translate(1,,2)", "skewX(1 2)"}) {
-    EXPECT_THROW(parse_transform(bad), plot::TransformError) << bad;
+    EXPECT_THROW(parse_transform(bad), svg::TransformError) << bad;
   }
 }
 

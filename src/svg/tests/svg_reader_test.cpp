@@ -1,4 +1,4 @@
-#include "plot/svg_reader.h"
+#include "svg/svg_reader.h"
 
 #include <gtest/gtest.h>
 
@@ -6,9 +6,9 @@
 
 namespace {
 
-using plot::read_svg;
-using plot::SvgError;
-using plot::SvgReading;
+using svg::read_svg;
+using svg::SvgError;
+using svg::SvgReading;
 
 // A document in millimetres: 100 x 100 user units on a 100 mm page, so user units are mm.
 std::string doc(const std::string& body) {
@@ -206,7 +206,7 @@ TEST(SvgReader, FilledShapesWithoutStrokeAreCountedNotDrawn) {
   EXPECT_EQ(r.invisible_skipped, 1u);
   ASSERT_FALSE(r.notes.empty());
   EXPECT_NE(r.notes[0].find("2 filled shapes"), std::string::npos) << r.notes[0];
-  plot::SvgReadOptions outlines;
+  svg::SvgReadOptions outlines;
   outlines.outline_fills = true;
   EXPECT_EQ(read_svg(doc(body), outlines).ink.strokes.size(), 3u);
 }
@@ -249,21 +249,21 @@ TEST(SvgReader, UseFanOutIsRefusedWithinItsBudget) {
     for (int i = 0; i < 10; ++i) defs += "<use href=\"#l" + std::to_string(level - 1) + "\"/>";
     defs += "</g>";
   }
-  plot::SvgReadOptions small;
+  svg::SvgReadOptions small;
   small.max_visits = 5000;
   const std::string svg = R"(<svg xmlns="http://www.w3.org/2000/svg"><defs>)" + defs +
                           R"(</defs><use href="#l15"/></svg>)";
   try {
-    plot::read_svg(svg, small);
+    svg::read_svg(svg, small);
     FAIL() << "the fan-out was read";
-  } catch (const plot::SvgError& e) {
+  } catch (const svg::SvgError& e) {
     EXPECT_NE(std::string(e.what()).find("more than 5000 elements to draw"), std::string::npos)
         << e.what();
   }
   // Three levels (1000 lines) are within it.
   const std::string three = R"(<svg xmlns="http://www.w3.org/2000/svg"><defs>)" + defs +
                             R"(</defs><use href="#l3"/></svg>)";
-  EXPECT_EQ(plot::read_svg(three, small).ink.strokes.size(), 1000u);
+  EXPECT_EQ(svg::read_svg(three, small).ink.strokes.size(), 1000u);
 }
 
 TEST(SvgReader, EntityExpansionIsBoundedAtAFewTimesTheFile) {
@@ -277,16 +277,16 @@ TEST(SvgReader, EntityExpansionIsBoundedAtAFewTimesTheFile) {
   const std::string svg = "<?xml version=\"1.0\"?><!DOCTYPE svg [<!ENTITY e \"" + entity +
                           "\">]><svg xmlns=\"http://www.w3.org/2000/svg\">" + paths + "</svg>";
   try {
-    plot::read_svg(svg);
+    svg::read_svg(svg);
     FAIL() << "the entities were expanded";
-  } catch (const plot::SvgError& e) {
+  } catch (const svg::SvgError& e) {
     EXPECT_NE(std::string(e.what()).find("amplification"), std::string::npos) << e.what();
   }
   // An entity used as Illustrator uses one, for a namespace, is fine.
   const std::string named =
       R"(<?xml version="1.0"?><!DOCTYPE svg [<!ENTITY ns "http://www.w3.org/2000/svg">]>)"
       R"(<svg xmlns="&ns;"><line x2="5" stroke="black"/></svg>)";
-  EXPECT_EQ(plot::read_svg(named).ink.strokes.size(), 1u);
+  EXPECT_EQ(svg::read_svg(named).ink.strokes.size(), 1u);
 }
 
 TEST(SvgReader, TextAndImagesAreNotedNotDrawn) {
@@ -305,10 +305,10 @@ TEST(SvgReader, NestedSvgIsAViewport) {
   expect_point(r.ink.strokes.at(0)[1], 30, 30);
 }
 
-int error_line(const std::string& svg, const plot::SvgReadOptions& options = {}) {
+int error_line(const std::string& svg, const svg::SvgReadOptions& options = {}) {
   try {
     read_svg(svg, options);
-  } catch (const plot::SvgError& e) {
+  } catch (const svg::SvgError& e) {
     EXPECT_GT(std::string(e.what()).size(), 10u);
     return e.line;
   }
@@ -332,10 +332,10 @@ TEST(SvgReader, MalformedFilesAreRefusedWithALine) {
 }
 
 TEST(SvgReader, HugeFilesAreRefusedByTheLimits) {
-  plot::SvgReadOptions small;
+  svg::SvgReadOptions small;
   small.max_bytes = 1000;
   EXPECT_EQ(error_line(doc(std::string(2000, ' ')), small), 0);
-  plot::SvgReadOptions few;
+  svg::SvgReadOptions few;
   few.max_elements = 50;
   std::string many;
   for (int i = 0; i < 60; ++i) many += "<g/>";
@@ -346,7 +346,7 @@ TEST(SvgReader, HugeFilesAreRefusedByTheLimits) {
   for (int i = 0; i < 1000; ++i) deep += "</g>";
   EXPECT_GT(error_line(doc(deep)), 0);
   // Points after flattening: a fine tolerance on a huge circle.
-  plot::SvgReadOptions points;
+  svg::SvgReadOptions points;
   points.max_points = 1000;
   EXPECT_THROW(read_svg(doc(R"(<circle r="5000" stroke="black"/>)"), points), SvgError);
   // The billion laughs: entity expansion is bounded by Expat.
@@ -361,7 +361,7 @@ TEST(SvgReader, HugeFilesAreRefusedByTheLimits) {
 }
 
 TEST(SvgReader, TheTestCardReads) {
-  SvgReading r = plot::load_svg(std::string(PENSCRIPT_PLOT_DATA) + "/test-card.svg");
+  SvgReading r = svg::load_svg(std::string(PENSCRIPT_PLOT_DATA) + "/test-card.svg");
   EXPECT_NEAR(r.width_mm, 100, 1e-9);
   EXPECT_NEAR(r.height_mm, 100, 1e-9);
   EXPECT_GT(r.ink.strokes.size(), 20u);
@@ -371,7 +371,7 @@ TEST(SvgReader, TheTestCardReads) {
   EXPECT_LE(b.max_x, 100);
   EXPECT_GE(b.min_y, 0);
   EXPECT_LE(b.max_y, 100);
-  EXPECT_THROW(plot::load_svg("/nonexistent.svg"), SvgError);
+  EXPECT_THROW(svg::load_svg("/nonexistent.svg"), SvgError);
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace plot {
+namespace svg {
 
 class NumberScanner {
  public:
@@ -33,4 +33,4 @@ class NumberScanner {
 // Every number in `text` (a points or viewBox list); false if anything else is in it.
 bool parse_number_list(const std::string& text, std::vector<double>& out);
 
-}  // namespace plot
+}  // namespace svg

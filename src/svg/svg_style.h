@@ -9,7 +9,7 @@
 
 #include "xml_tree.h"
 
-namespace plot {
+namespace svg {
 
 struct Style {
   bool stroke = false;  // SVG's initial stroke is none
@@ -52,4 +52,4 @@ std::vector<std::pair<std::string, std::string>> parse_declarations(const std::s
 // The element's style, given its parent's.
 Style compute_style(const XmlElement& element, const Style& parent, const StyleSheet& sheet);
 
-}  // namespace plot
+}  // namespace svg

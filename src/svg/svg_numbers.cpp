@@ -4,7 +4,7 @@
 #include <charconv>
 #include <cmath>
 
-namespace plot {
+namespace svg {
 
 namespace {
 bool is_space(char c) {
@@ -75,4 +75,4 @@ bool parse_number_list(const std::string& text, std::vector<double>& out) {
   return true;
 }
 
-}  // namespace plot
+}  // namespace svg

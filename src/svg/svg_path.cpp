@@ -5,7 +5,7 @@
 
 #include "svg_numbers.h"
 
-namespace plot {
+namespace svg {
 
 namespace {
 
@@ -34,7 +34,7 @@ int arguments_of(char upper) {
 
 }  // namespace
 
-void parse_path_data(const std::string& d, CurveBuilder& out) {
+void parse_path_data(const std::string& d, PathSink& out) {
   NumberScanner in(d);
   auto fail = [&](const std::string& what) {
     throw PathDataError("path data at character " + std::to_string(in.position() + 1) + " ('" +
@@ -83,27 +83,29 @@ void parse_path_data(const std::string& d, CurveBuilder& out) {
              (upper == 'A' && (k == 3 || k == 4) ? "a flag (0 or 1)" : "a number") + " for " +
              command);
     }
-    const double ox = rel ? cur.x : 0, oy = rel ? cur.y : 0;
+    // A coordinate as written when absolute (not 0 + it, which would turn -0 into +0).
+    auto ax = [&](double v) { return rel ? cur.x + v : v; };
+    auto ay = [&](double v) { return rel ? cur.y + v : v; };
     Vec2 control = cur;  // the reflected control point for S and T
     switch (upper) {
       case 'M':
-        cur = start = {ox + a[0], oy + a[1]};
+        cur = start = {ax(a[0]), ay(a[1])};
         out.move_to(cur);
         break;
       case 'L':
-        cur = {ox + a[0], oy + a[1]};
+        cur = {ax(a[0]), ay(a[1])};
         out.line_to(cur);
         break;
       case 'H':
-        cur.x = ox + a[0];
+        cur.x = ax(a[0]);
         out.line_to(cur);
         break;
       case 'V':
-        cur.y = (rel ? cur.y : 0) + a[0];
+        cur.y = ay(a[0]);
         out.line_to(cur);
         break;
       case 'C': {
-        const Vec2 c1{ox + a[0], oy + a[1]}, c2{ox + a[2], oy + a[3]}, e{ox + a[4], oy + a[5]};
+        const Vec2 c1{ax(a[0]), ay(a[1])}, c2{ax(a[2]), ay(a[3])}, e{ax(a[4]), ay(a[5])};
         out.cubic_to(c1, c2, e);
         last_control = c2;
         cur = e;
@@ -112,14 +114,14 @@ void parse_path_data(const std::string& d, CurveBuilder& out) {
       case 'S': {
         if (last_upper == 'C' || last_upper == 'S')
           control = {2 * cur.x - last_control.x, 2 * cur.y - last_control.y};
-        const Vec2 c2{ox + a[0], oy + a[1]}, e{ox + a[2], oy + a[3]};
+        const Vec2 c2{ax(a[0]), ay(a[1])}, e{ax(a[2]), ay(a[3])};
         out.cubic_to(control, c2, e);
         last_control = c2;
         cur = e;
         break;
       }
       case 'Q': {
-        const Vec2 c1{ox + a[0], oy + a[1]}, e{ox + a[2], oy + a[3]};
+        const Vec2 c1{ax(a[0]), ay(a[1])}, e{ax(a[2]), ay(a[3])};
         out.quad_to(c1, e);
         last_control = c1;
         cur = e;
@@ -128,14 +130,14 @@ void parse_path_data(const std::string& d, CurveBuilder& out) {
       case 'T': {
         if (last_upper == 'Q' || last_upper == 'T')
           control = {2 * cur.x - last_control.x, 2 * cur.y - last_control.y};
-        const Vec2 e{ox + a[0], oy + a[1]};
+        const Vec2 e{ax(a[0]), ay(a[1])};
         out.quad_to(control, e);
         last_control = control;
         cur = e;
         break;
       }
       case 'A': {
-        const Vec2 e{ox + a[5], oy + a[6]};
+        const Vec2 e{ax(a[5]), ay(a[6])};
         out.arc_to(a[0], a[1], a[2], a[3] != 0, a[4] != 0, e);
         cur = e;
         break;
@@ -150,4 +152,4 @@ void parse_path_data(const std::string& d, CurveBuilder& out) {
   }
 }
 
-}  // namespace plot
+}  // namespace svg

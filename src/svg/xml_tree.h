@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-namespace plot {
+namespace svg {
 
 // Not well-formed XML, or over a limit. `line` is 1-based, 0 when unknown.
 struct XmlError : std::runtime_error {
@@ -46,4 +46,4 @@ struct XmlLimits {
 // The document's root element. Throws XmlError.
 std::unique_ptr<XmlElement> parse_xml(const std::string& text, const XmlLimits& limits = {});
 
-}  // namespace plot
+}  // namespace svg

@@ -7,7 +7,7 @@
 
 #include "svg_numbers.h"
 
-namespace plot {
+namespace svg {
 
 bool parse_length(const std::string& text, Length& out) {
   NumberScanner in(text);
@@ -100,4 +100,4 @@ Affine viewport_transform(const ViewBox& box, const std::string& par, double wid
   return Affine{s, 0, 0, s, tx, ty};
 }
 
-}  // namespace plot
+}  // namespace svg

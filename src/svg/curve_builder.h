@@ -8,26 +8,26 @@
 #include "affine.h"
 #include "flatten.h"
 #include "ink/ink.h"
+#include "path_sink.h"
 
-namespace plot {
+namespace svg {
 
-class CurveBuilder {
+class CurveBuilder : public PathSink {
  public:
   // Throws std::length_error past max_points, std::range_error for coordinates that are not finite
   // or beyond a kilometre.
   CurveBuilder(double tolerance_mm, size_t max_points);
 
   void set_transform(const Affine& to_mm);  // for the commands that follow
-  void move_to(Vec2 p);
-  void line_to(Vec2 p);
-  void quad_to(Vec2 control, Vec2 end);
-  void cubic_to(Vec2 control1, Vec2 control2, Vec2 end);
-  // SVG's endpoint arc (the path command A), radii and angle as written.
+  void move_to(Vec2 p) override;
+  void line_to(Vec2 p) override;
+  void quad_to(Vec2 control, Vec2 end) override;
+  void cubic_to(Vec2 control1, Vec2 control2, Vec2 end) override;
   void arc_to(double rx, double ry, double x_axis_rotation_degrees, bool large_arc, bool sweep,
-              Vec2 end);
+              Vec2 end) override;
   // A whole ellipse (no rotation), starting at (cx + rx, cy) and turning toward +y.
   void ellipse(Vec2 centre, double rx, double ry);
-  void close();  // back to the subpath's start, and the stroke ends
+  void close() override;  // back to the subpath's start, and the stroke ends
   void end_subpath();
 
   Vec2 current() const { return current_; }  // in the element's coordinates
@@ -55,4 +55,4 @@ class CurveBuilder {
   std::vector<ink::Stroke> strokes_;
 };
 
-}  // namespace plot
+}  // namespace svg

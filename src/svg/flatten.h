@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace plot {
+namespace svg {
 
 struct Vec2 {
   double x = 0, y = 0;
@@ -18,6 +18,10 @@ constexpr int kMaxSegmentsPerCurve = 1 << 16;
 // end point.
 void flatten_quadratic(Vec2 p0, Vec2 p1, Vec2 p2, double tolerance, std::vector<Vec2>& out);
 void flatten_cubic(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3, double tolerance, std::vector<Vec2>& out);
+// A cubic cut into `pieces` equal steps of its parameter (at least one), by de Casteljau: for a
+// reader that chooses the count itself rather than by a tolerance (the stroke fonts).
+void flatten_cubic_in_pieces(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3, int pieces,
+                             std::vector<Vec2>& out);
 // A circular arc about `center` from angle `start` (radians, atan2 convention of the coordinates
 // given) through `sweep` radians (positive: increasing angle).
 void flatten_circular_arc(Vec2 center, double radius, double start, double sweep, double tolerance,
@@ -25,4 +29,4 @@ void flatten_circular_arc(Vec2 center, double radius, double start, double sweep
 // How many equal chords keep a circular arc of this radius and sweep within tolerance.
 int circular_arc_segments(double radius, double sweep, double tolerance);
 
-}  // namespace plot
+}  // namespace svg

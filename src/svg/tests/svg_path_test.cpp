@@ -1,14 +1,16 @@
-#include "plot/svg_path.h"
+#include "svg/svg_path.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "svg/curve_builder.h"
+
 namespace {
 
 std::vector<ink::Stroke> strokes(const std::string& d, double tolerance = 0.02) {
-  plot::CurveBuilder b(tolerance, 1'000'000);
-  plot::parse_path_data(d, b);
+  svg::CurveBuilder b(tolerance, 1'000'000);
+  svg::parse_path_data(d, b);
   return b.take_strokes();
 }
 
@@ -128,7 +130,7 @@ TEST(PathData, MalformedDataIsRefusedWithItsPosition) {
     try {
       strokes(bad);
       ADD_FAILURE() << "accepted: " << bad;
-    } catch (const plot::PathDataError& e) {
+    } catch (const svg::PathDataError& e) {
       EXPECT_NE(std::string(e.what()).find("character"), std::string::npos) << e.what();
     }
   }
@@ -136,10 +138,10 @@ TEST(PathData, MalformedDataIsRefusedWithItsPosition) {
 
 TEST(PathData, ToleranceIsInMillimetresAfterTheTransform) {
   // The same circle drawn 10 times larger by a transform gets more points, not coarser chords.
-  plot::CurveBuilder small(0.02, 1'000'000), big(0.02, 1'000'000);
-  big.set_transform(plot::Affine::scale(10, 10));
-  plot::parse_path_data("M0 0 A5 5 0 0 1 10 0", small);
-  plot::parse_path_data("M0 0 A5 5 0 0 1 10 0", big);
+  svg::CurveBuilder small(0.02, 1'000'000), big(0.02, 1'000'000);
+  big.set_transform(svg::Affine::scale(10, 10));
+  svg::parse_path_data("M0 0 A5 5 0 0 1 10 0", small);
+  svg::parse_path_data("M0 0 A5 5 0 0 1 10 0", big);
   const auto s = small.take_strokes(), b = big.take_strokes();
   EXPECT_GT(b.at(0).size(), 2 * s.at(0).size());
   for (const ink::Point& p : b[0]) EXPECT_NEAR(std::hypot(p.x - 50, p.y), 50, 1e-9);

@@ -6,7 +6,7 @@
 
 #include "affine.h"
 
-namespace plot {
+namespace svg {
 
 constexpr double kMmPerPx = 25.4 / 96;  // CSS pixels: 96 per inch
 
@@ -39,4 +39,4 @@ ViewBox parse_view_box(const std::string& text);
 Affine viewport_transform(const ViewBox& box, const std::string& preserve_aspect_ratio,
                           double width, double height);
 
-}  // namespace plot
+}  // namespace svg

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace plot {
+namespace svg {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -162,4 +162,4 @@ std::vector<ink::Stroke> CurveBuilder::take_strokes() {
   return std::move(strokes_);
 }
 
-}  // namespace plot
+}  // namespace svg

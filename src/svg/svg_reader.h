@@ -15,7 +15,7 @@
 
 #include "ink/ink.h"
 
-namespace plot {
+namespace svg {
 
 // Malformed, unreadable or over a limit. `line` is the XML line, 0 when not about one line.
 struct SvgError : std::runtime_error {
@@ -50,4 +50,4 @@ SvgReading read_svg(const std::string& text, const SvgReadOptions& options = {})
 // Throws SvgError (line 0) when the file cannot be read or is over max_bytes.
 SvgReading load_svg(const std::string& path, const SvgReadOptions& options = {});
 
-}  // namespace plot
+}  // namespace svg

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace plot {
+namespace svg {
 
 namespace {
 
@@ -48,6 +48,20 @@ void flatten_cubic(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3, double tolerance, std::ve
   out.push_back(p3);
 }
 
+void flatten_cubic_in_pieces(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3, int pieces,
+                             std::vector<Vec2>& out) {
+  auto lerp = [](Vec2 a, Vec2 b, double t) {
+    return Vec2{a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t};
+  };
+  const int n = std::max(1, pieces);
+  for (int i = 1; i <= n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    const Vec2 a = lerp(p0, p1, t), b = lerp(p1, p2, t), c = lerp(p2, p3, t);
+    const Vec2 d = lerp(a, b, t), e = lerp(b, c, t);
+    out.push_back(lerp(d, e, t));
+  }
+}
+
 int circular_arc_segments(double radius, double sweep, double tolerance) {
   const double r = std::abs(radius), s = std::abs(sweep);
   // At least one chord per 45 degrees, so a tiny circle is still round-ish rather than a line.
@@ -68,4 +82,4 @@ void flatten_circular_arc(Vec2 center, double radius, double start, double sweep
   }
 }
 
-}  // namespace plot
+}  // namespace svg

@@ -14,7 +14,7 @@
 #include "svg_units.h"
 #include "xml_tree.h"
 
-namespace plot {
+namespace svg {
 
 namespace {
 
@@ -401,4 +401,4 @@ SvgReading load_svg(const std::string& path, const SvgReadOptions& options) {
   }
 }
 
-}  // namespace plot
+}  // namespace svg

@@ -6,7 +6,7 @@
 
 #include "svg_numbers.h"
 
-namespace plot {
+namespace svg {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -97,4 +97,4 @@ Affine parse_transform(const std::string& text) {
   return result;
 }
 
-}  // namespace plot
+}  // namespace svg

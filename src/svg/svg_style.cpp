@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <sstream>
 
-namespace plot {
+namespace svg {
 
 namespace {
 
@@ -197,4 +197,4 @@ Style compute_style(const XmlElement& element, const Style& parent, const StyleS
   return s;
 }
 
-}  // namespace plot
+}  // namespace svg
