@@ -4,7 +4,9 @@
 // lines, 40 px line height (3 x-heights), rsvg-convert, `tesseract --psm 13`.
 //   rnn_bench [--model FILE] [--out DIR] [--sentences N] [--biases 0.25,0.75,1.5] [--style S]
 //             [--figures DIR] [--threads 2] [--runs 3] [--runaway-lines 150] [--cer-seeds 1]
-//             [--show-ocr] [--no-ocr]
+//             [--show-ocr] [--no-ocr] [--speed-only]
+// --speed-only stops after the speed table (bench/rnn/run.sh --baseline-commit runs it in turn with
+// an older commit's rnn_bench).
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -82,7 +84,7 @@ int main(int argc, char** argv) {
   size_t sentences = 15;
   size_t runaway_lines = 150;
   int threads = 2, runs = 3, cer_seeds = 1;
-  bool do_ocr = true, show_ocr = false;
+  bool do_ocr = true, show_ocr = false, speed_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -113,10 +115,12 @@ int main(int argc, char** argv) {
       show_ocr = true;
     else if (a == "--no-ocr")
       do_ocr = false;
+    else if (a == "--speed-only")
+      speed_only = true;
     else {
       std::cerr << "usage: rnn_bench [--model FILE] [--out DIR] [--sentences N] [--biases a,b,c] "
                    "[--style S] [--figures DIR] [--threads T] [--runs R] [--runaway-lines N] "
-                   "[--cer-seeds N] [--show-ocr] [--no-ocr]\n";
+                   "[--cer-seeds N] [--show-ocr] [--no-ocr] [--speed-only]\n";
       return 2;
     }
   }
@@ -137,13 +141,13 @@ int main(int argc, char** argv) {
                                          kSentences.begin() + std::ptrdiff_t(sentences));
 
     // Speed: one 75-character line on one thread, and a page of 30 lines, each the best of
-    // `runs`, interleaved with the previous sampler.
+    // `runs`.
     std::vector<std::string> page;
     for (size_t i = 0; i < 30; ++i) page.push_back(kSentences[i % kSentences.size()]);
-    const rnn_bench::BaselineSampler previous(file, model);
     const rnn_bench::SpeedReport speed =
-        rnn_bench::measure_speed(sampler, previous, page, kLine75, prime, threads, runs);
+        rnn_bench::measure_speed(sampler, page, kLine75, prime, threads, runs);
     rnn_bench::print_speed(std::cout, speed);
+    if (speed_only) return 0;
     std::cout << std::defaultfloat << std::setprecision(3);
     auto engine = synth::rnn::make_rnn_engine(model, threads);
     synth::rnn::SampleOptions so;

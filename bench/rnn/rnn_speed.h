@@ -1,13 +1,12 @@
-// The sampler's speed, timed against the previous sampler (baseline_sampler.h) in the same run,
-// interleaved, so a burst of load on this shared machine hits both: the ratio is the figure to
-// trust, the absolute times are this machine at this moment. CPU time is reported beside wall
-// time because on a busy machine wall time mostly measures the other processes.
+// The sampler's speed: one line on one thread and a page on several, each the best of some runs.
+// CPU time is reported beside wall time because on a busy machine wall time mostly measures the
+// other processes. To compare with an older sampler, bench/rnn/run.sh --baseline-commit SHA builds
+// that commit's rnn_bench and runs the two in turn, so a burst of load hits both.
 #pragma once
 #include <iosfwd>
 #include <string>
 #include <vector>
 
-#include "baseline_sampler.h"
 #include "synth/rnn/sampler.h"
 
 namespace rnn_bench {
@@ -18,17 +17,16 @@ struct Timing {
 };
 
 struct SpeedReport {
-  Timing line, line_baseline;  // one 75-character line, one thread
-  Timing page, page_baseline;  // 30 lines on `threads` threads
+  Timing line;  // one 75-character line, one thread
+  Timing page;  // 30 lines on `threads` threads
   int threads = 2;
-  double max_output_difference = 0;  // |current - previous| over a teacher-forced line
 };
 
-SpeedReport measure_speed(const synth::rnn::Sampler& current, const BaselineSampler& previous,
-                          const std::vector<std::string>& page, const std::string& line,
-                          const Priming* priming, int threads, int runs);
+SpeedReport measure_speed(const synth::rnn::Sampler& sampler, const std::vector<std::string>& page,
+                          const std::string& line, const synth::rnn::Priming* priming, int threads,
+                          int runs);
 
-// The table, in Markdown.
+// The table, in Markdown, and one line for scripts: "speed cpu_ms_per_char line=<x> page=<y>".
 void print_speed(std::ostream& out, const SpeedReport& report);
 
 }  // namespace rnn_bench
