@@ -5,7 +5,7 @@
 find_package(Torch REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-add_library(penscript_rnn model_file.cpp layout.cpp dataset.cpp corpus_lines.cpp sampler.cpp
+add_library(penscript_rnn model_file.cpp network_shape.cpp dataset.cpp corpus_lines.cpp sampler.cpp
                          rehearsal.cpp resampling.cpp line_ink.cpp style.cpp style_file.cpp style_sample.cpp
                          adapt_options.cpp adapt_wire.cpp adapt_process.cpp torch_helper.cpp
                          rnn_engine.cpp)

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "synth/rnn/layout.h"
+#include "synth/rnn/network_shape.h"
 
 namespace synth::rnn {
 

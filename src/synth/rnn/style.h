@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "ink/ink.h"
-#include "synth/rnn/layout.h"
+#include "synth/rnn/network_shape.h"
 #include "synth/rnn/resampling.h"
 #include "synth/rnn/sampler.h"
 

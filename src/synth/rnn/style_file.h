@@ -5,8 +5,8 @@
 #include <map>
 #include <string>
 
-#include "synth/rnn/layout.h"
 #include "synth/rnn/model_file.h"
+#include "synth/rnn/network_shape.h"
 #include "synth/rnn/sampler.h"
 
 namespace synth::rnn {

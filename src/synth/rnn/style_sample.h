@@ -9,7 +9,7 @@
 
 #include "ink/ink.h"
 #include "synth/rnn/dataset.h"
-#include "synth/rnn/layout.h"
+#include "synth/rnn/network_shape.h"
 #include "synth/rnn/resampling.h"
 
 namespace synth::rnn {

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "synth/rnn/dataset.h"
-#include "synth/rnn/layout.h"
 #include "synth/rnn/model_file.h"
+#include "synth/rnn/network_shape.h"
 
 namespace synth::rnn {
 

@@ -1,4 +1,4 @@
-#include "synth/rnn/layout.h"
+#include "synth/rnn/network_shape.h"
 
 #include <algorithm>
 
