@@ -1,6 +1,6 @@
 # The link to the firmware: serial ports and the flow-controlled streamer (docs/protocol.md).
 add_library(penscript_link protocol.cpp posix_io.cpp serial_port.cpp streamer.cpp
-            job_run.cpp machine_settings.cpp rtt_estimator.cpp)
+            streamer_run.cpp machine_settings.cpp rtt_estimator.cpp)
 target_include_directories(penscript_link PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # The host/firmware contract (firmware/core/host_contract.h): the CRC of every line, and the
 # settings table that formats the settings the host pushes.

@@ -163,7 +163,7 @@ void configure_machine(Streamer& streamer, const machine::Profile& profile) {
 
   // Pushed on numbered lines: a damaged one is refused by its checksum, never half applied, so
   // only the profile's own values ever reach the settings, and a setting once listed with its
-  // value stays confirmed. The job's run finds where numbering stands again (job_run.cpp).
+  // value stays confirmed. The job's run finds where numbering stands again (streamer_run.cpp).
   long number = 1;  // a guess: the first ERR 14 says where numbering stands
   std::set<std::string> confirmed;
   std::map<std::string, int> refusals;       // a refusal's line -> how often it came

@@ -4,7 +4,7 @@
 // dry. Every queued command of a job goes out numbered and checksummed (the integrity layer of
 // docs/protocol.md): the firmware runs each number at most once and in order, and the streamer
 // resends from the number it asks for, so a damaged, lost or doubled byte neither skips nor
-// repeats a move (job_run.cpp says how). Commands a person types (command()) stay plain lines.
+// repeats a move (streamer_run.cpp says how). Commands a person types (command()) stay plain lines.
 #pragma once
 #include <atomic>
 #include <deque>
@@ -137,7 +137,7 @@ class Streamer {
   std::vector<Message> command(const std::string& line) { return immediate(line); }
 
  private:
-  class Run;  // one job on the link (job_run.cpp)
+  class Run;  // one job on the link (streamer_run.cpp)
 
   bool next_line(double timeout_s, std::string& line);
   void send(const std::string& line);  // a plain line that waits for its reply
