@@ -21,10 +21,10 @@
 #include "hal.h"
 #include "planner.h"
 #include "protocol.h"
+#include "reply_text.h"
 #include "settings.h"
 #include "shared_state.h"
 #include "stepper.h"
-#include "text.h"
 
 namespace fw {
 

@@ -7,7 +7,7 @@
 #include <stdint.h>
 
 #include "config.h"
-#include "text.h"
+#include "reply_text.h"
 
 namespace fw {
 

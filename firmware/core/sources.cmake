@@ -8,6 +8,6 @@ set(PENSCRIPT_FIRMWARE_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/firmware.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planner.cpp
   ${CMAKE_CURRENT_LIST_DIR}/protocol.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/reply_text.cpp
   ${CMAKE_CURRENT_LIST_DIR}/settings.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/stepper.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/text.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/stepper.cpp)

@@ -1,4 +1,4 @@
-#include "text.h"
+#include "reply_text.h"
 
 namespace fw {
 
