@@ -7,7 +7,7 @@
 #include <string>
 
 #include "machine/profile.h"
-#include "plot/page.h"
+#include "plot/drawing_page.h"
 
 namespace bench {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "page.h"
+#include "drawing_page.h"
 
 namespace plot {
 

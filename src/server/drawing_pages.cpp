@@ -8,7 +8,7 @@
 #include "api_error.h"
 #include "drawing_library.h"
 #include "ink/simplify.h"
-#include "plot/page.h"
+#include "plot/drawing_page.h"
 
 namespace server {
 

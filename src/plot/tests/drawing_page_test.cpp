@@ -1,4 +1,4 @@
-#include "plot/page.h"
+#include "plot/drawing_page.h"
 
 #include <gtest/gtest.h>
 

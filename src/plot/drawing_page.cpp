@@ -1,4 +1,4 @@
-#include "page.h"
+#include "drawing_page.h"
 
 #include <cstdio>
 
