@@ -23,7 +23,7 @@
 #include "machine/job_time.h"
 #include "machine/preview.h"
 #include "machine/transform.h"
-#include "plot/page.h"
+#include "plot/drawing_page.h"
 #include "plot/page_json.h"
 #include "synth/engine.h"
 #if __has_include("vm/in_process_transport.h")
