@@ -1,7 +1,7 @@
 # The penscript command. Every cmd_*.cpp in this folder is one subcommand; each links what it needs
 # through the libraries below (the ones that exist yet).
 file(GLOB PENSCRIPT_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(penscript main.cpp ${PENSCRIPT_COMMAND_SOURCES})
+add_executable(penscript main.cpp engine_options.cpp ${PENSCRIPT_COMMAND_SOURCES})
 target_compile_definitions(penscript PRIVATE PENSCRIPT_VERSION="${PROJECT_VERSION}")
 target_include_directories(penscript PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src
                                               ${PROJECT_SOURCE_DIR})
@@ -35,4 +35,11 @@ if(TARGET penscript_rnn_torch)
   set_target_properties(penscript-torch PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   # Building penscript builds what `penscript train` runs.
   add_dependencies(penscript penscript-torch)
+endif()
+
+if(BUILD_TESTING)
+  # The engine options every writing command shares (engine_options.h).
+  penscript_test(engine_options_tests SOURCES tests/engine_options_test.cpp engine_options.cpp
+                 LIBS CLI11::CLI11 penscript_synth)
+  target_include_directories(engine_options_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()

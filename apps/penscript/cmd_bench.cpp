@@ -24,19 +24,26 @@
 #include "bench/svg_canvas.h"
 #include "bench/synth_bench.h"
 #include "command.h"
+#include "engine_options.h"
 #include "machine/profile.h"
 
 namespace {
 
+// The benchmarks write with the font engine unless told: their figures are the font engine's.
+app::EngineArgs font_engine() {
+  app::EngineArgs e;
+  e.engine = "font";
+  return e;
+}
+
 struct BenchArgs {
   std::string which;
   bool json = false, tiny = false;
-  std::string profile_file, out_dir = "out/bench", engine = "font", shaping = "none";
-  std::string drawing, order = "greedy";  // precision: a drawing instead of handwriting
+  std::string profile_file, out_dir = "out/bench", shaping = "none";
+  app::EngineArgs engine = font_engine();  // --engine, --seed, --x-height
+  std::string drawing, order = "greedy";   // precision: a drawing instead of handwriting
   size_t lines = 10;
   int repeats = 3;
-  uint64_t seed = 1;
-  double size = 2.5;
   double pen_up_z = -1;              // < 0: the profile's pen.up_z_mm
   int pages = 20;                    // long: pages of the document
   bool compensate_backlash = false;  // speed: the firmware takes up the profile's backlash
@@ -208,9 +215,7 @@ int run_bench(const BenchArgs& a) {
     profile.pen.up_z_mm = a.pen_up_z;
   }
   make_dir(a.out_dir);
-  synth::Options so;
-  so.seed = a.seed;
-  so.x_height_mm = a.size;
+  const synth::Options so = app::engine_options(a.engine);
   nlohmann::json j;
   if (!a.drawing.empty() && a.which != "precision") {
     throw std::invalid_argument("--drawing is for bench precision");
@@ -222,7 +227,7 @@ int run_bench(const BenchArgs& a) {
     j = bench::run_drawing_precision(profile, o);
   } else if (a.which == "precision") {
     bench::PrecisionOptions o;
-    o.engine = a.engine;
+    o.engine = a.engine.engine;
     o.synth = so;
     o.lines = a.lines;
     o.shaping = bench::shaping_from_name(a.shaping, profile);
@@ -230,7 +235,7 @@ int run_bench(const BenchArgs& a) {
     j = bench::run_precision(profile, o);
   } else if (a.which == "speed") {
     bench::SpeedOptions o;
-    o.engine = a.engine;
+    o.engine = a.engine.engine;
     o.synth = so;
     o.tiny = a.tiny;
     o.shaping = bench::shaping_from_name(a.shaping, profile);
@@ -251,14 +256,14 @@ int run_bench(const BenchArgs& a) {
     j = bench::run_backlash(profile, o);
   } else if (a.which == "shaping") {
     bench::ShapingBenchOptions o;
-    o.engine = a.engine;
+    o.engine = a.engine.engine;
     o.synth = so;
     o.tiny = a.tiny;
     j = bench::run_shaping(profile, o);
   } else if (a.which == "long") {
     bench::LongRunOptions o;
     o.pages = a.pages;
-    o.engine = a.engine;
+    o.engine = a.engine.engine;
     o.synth = so;
     o.journal_path = a.out_dir + "/bench-long-journal.db";
     for (const char* suffix : {"", "-wal", "-shm"}) std::remove((o.journal_path + suffix).c_str());
@@ -329,8 +334,8 @@ const app::CommandRegistration kBench{app::Command{
                      "machine profile JSON (default: profiles/default.json)");
       sub.add_option("--out", a->out_dir, "folder for the JSON results and SVG plots")
           ->capture_default_str();
-      sub.add_option("--engine", a->engine, "handwriting engine for the text")
-          ->capture_default_str();
+      app::add_engine_options(sub, a->engine,
+                              app::kEngineName | app::kEngineSeed | app::kEngineXHeight);
       sub.add_option("--shaping", a->shaping, "job shaping: none, simplify, order or all")
           ->capture_default_str();
       sub.add_option("--drawing", a->drawing,
@@ -352,10 +357,6 @@ const app::CommandRegistration kBench{app::Command{
       sub.add_option("--program", a->program,
                      "startup: the penscript to measure (default: this one), e.g. an older build")
           ->check(CLI::ExistingFile);
-      sub.add_option("--seed", a->seed, "handwriting seed")->capture_default_str();
-      sub.add_option("--size", a->size, "x-height in mm")
-          ->capture_default_str()
-          ->check(CLI::Range(0.5, 20.0));
       sub.add_option("--pen-up-z", a->pen_up_z,
                      "pen-up Z in mm instead of the profile's pen.up_z_mm (a lower pen lift)")
           ->check(CLI::Range(0.0, 100.0));

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "command.h"
+#include "engine_options.h"
 #include "synth/corpus/generate.h"
 #include "synth/corpus/unipen_corpus.h"
 #include "synth/font/font_library.h"
@@ -19,6 +20,10 @@ app::CommandRegistration reg{
        auto quiet = std::make_shared<bool>(false);
        auto unipen = std::make_shared<synth::corpus::unipen::CorpusOptions>();
        auto sites = std::make_shared<std::string>();
+       // The synthetic writers' x-height and neatness, spelled as every engine option is.
+       auto writing = std::make_shared<app::EngineArgs>();
+       writing->options.x_height_mm = o->x_height_mm;
+       writing->options.bias = o->bias;
        sub.add_option("-o,--output", o->out_dir,
                       "output directory (train.jsonl, valid.jsonl, meta.json)")
            ->required();
@@ -29,8 +34,7 @@ app::CommandRegistration reg{
                       "share of writers held out for validation (0.1)");
        sub.add_option("--holdout-font", o->holdout_font, "a font seen only in validation");
        sub.add_option("--fonts", *fonts, "comma-separated fonts (default: all shipped)");
-       sub.add_option("--x-height", o->x_height_mm, "x-height in mm (2.5)");
-       sub.add_option("--bias", o->bias, "neatness of the writers (0.75)");
+       app::add_engine_options(sub, *writing, app::kEngineXHeight | app::kEngineBias);
        sub.add_option("--rate", o->sample_rate_hz, "points per second of pen time (100)");
        sub.add_option("--words", o->words_path, "word list (/usr/share/dict/american-english)");
        sub.add_flag("-q,--quiet", *quiet, "no progress");
@@ -41,13 +45,16 @@ app::CommandRegistration reg{
        sub.add_option("--sheet", unipen->sheet_dir,
                       "--unipen: write a contact sheet per site (SVG) into this folder");
        sub.add_option("--sites", *sites, "--unipen: comma-separated sites (default: all)");
-       return [o, fonts, quiet, unipen, sites, app = &sub] {
+       return [o, fonts, quiet, unipen, sites, writing, cli = &sub] {
+         const synth::Options written = app::engine_options(*writing);
+         o->x_height_mm = written.x_height_mm;
+         o->bias = written.bias;
          if (!unipen->root.empty()) {
            unipen->out_dir = o->out_dir;
            unipen->seed = o->seed;
-           if (app->count("--valid-fraction")) unipen->valid_fraction = o->valid_fraction;
-           if (app->count("--x-height")) unipen->line.x_height_mm = o->x_height_mm;
-           if (app->count("--rate")) unipen->line.rate_hz = o->sample_rate_hz;
+           if (cli->count("--valid-fraction")) unipen->valid_fraction = o->valid_fraction;
+           if (app::x_height_given(*cli)) unipen->line.x_height_mm = o->x_height_mm;
+           if (cli->count("--rate")) unipen->line.rate_hz = o->sample_rate_hz;
            unipen->sites = synth::font::split_font_list(*sites);
            auto report = synth::corpus::unipen::build_corpus(*unipen, [&](const std::string& s) {
              if (!*quiet) std::cerr << "\rsite " << s << "   " << std::flush;

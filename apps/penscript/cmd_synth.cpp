@@ -1,9 +1,11 @@
-// penscript synth "text" [--engine font] [--seed N] [--style S] [--bias B] -o out.json|out.svg
+// penscript synth "text" [engine options: --engine --seed --style --bias --temperature --x-height]
+//                 -o out.json|out.svg
 // Writes text as handwriting ink with one engine (lines split at "\n", stacked one under another).
 #include <iostream>
 #include <sstream>
 
 #include "command.h"
+#include "engine_options.h"
 #include "ink/ink_json.h"
 #include "ink/ink_svg.h"
 #include "synth/engine.h"
@@ -18,13 +20,8 @@ namespace {
 
 struct SynthArgs {
   std::string text;
-  std::string engine;
+  app::EngineArgs engine;
   std::string out;
-  std::string style;
-  uint64_t seed = 1;
-  double bias = 0.75;
-  double temperature = 1.0;
-  double x_height = 2.5;
   double line_pitch = 0;  // mm between baselines; 0 -> 4 x-heights
   bool list_fonts = false;
 };
@@ -63,15 +60,10 @@ int run_synth(const SynthArgs& a) {
   if (!ends_with(a.out, ".json") && !ends_with(a.out, ".svg")) {
     throw std::invalid_argument("the output must end in .json or .svg: " + a.out);
   }
-  auto engine = synth::make_engine(a.engine.empty() ? synth::default_engine_name() : a.engine);
-  synth::Options opt;
-  opt.seed = a.seed;
-  opt.bias = a.bias;
-  opt.temperature = a.temperature;
-  opt.style = a.style;
-  opt.x_height_mm = a.x_height;
+  const synth::Options opt = app::engine_options(a.engine);
+  auto engine = synth::make_engine(app::engine_name(a.engine));
   std::vector<ink::Ink> lines = engine->write_lines(split_lines(a.text), opt);
-  const double pitch = a.line_pitch > 0 ? a.line_pitch : 4 * a.x_height;
+  const double pitch = a.line_pitch > 0 ? a.line_pitch : 4 * opt.x_height_mm;
   ink::Ink page;
   page.text = a.text;
   for (size_t i = 0; i < lines.size(); ++i) {
@@ -92,16 +84,7 @@ app::CommandRegistration reg{
     {"synth", "write text as handwriting ink (JSON or SVG)", [](CLI::App& sub) {
        auto a = std::make_shared<SynthArgs>();
        sub.add_option("text", a->text, "the text; \\n starts a new line");
-       sub.add_option("--engine", a->engine, "handwriting engine (font, rnn)");
-       sub.add_option("--seed", a->seed, "same seed, same ink");
-       sub.add_option("--style", a->style,
-                      "font: a font name, writer=N, random, or FONT,writer=N; rnn: a style "
-                      "(penscript adapt) or an ink JSON file to prime with");
-       sub.add_option("--bias", a->bias, "neatness: 0 wild, higher neater (0.75)");
-       sub.add_option("--temperature", a->temperature,
-                      "rnn: sampling noise after the bias, 0 = the means (1.0)")
-           ->check(CLI::Range(0.0, 3.0));
-       sub.add_option("--x-height", a->x_height, "x-height in mm (2.5)");
+       app::add_engine_options(sub, a->engine);
        sub.add_option("--line-pitch", a->line_pitch, "mm between lines (4 x-heights)");
        sub.add_option("-o,--output", a->out, "out.json or out.svg");
        sub.add_flag("--list-fonts", a->list_fonts, "print the shipped fonts");
