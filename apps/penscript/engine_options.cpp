@@ -50,11 +50,10 @@ void add_engine_options(CLI::App& app, EngineArgs& args, unsigned which) {
         "--x-height", o.x_height_mm,
         "height of a lowercase x in mm; everything scales with it (" + number(o.x_height_mm) + ")");
     x_height->check(CLI::Range(kMinXHeightMm, kMaxXHeightMm));
-    // The old spelling, kept working and out of --help.
+    // The old spelling, kept working and out of --help (an `excludes` would show in the help).
     app.add_option("--size", o.x_height_mm, "")
         ->group("")
-        ->check(CLI::Range(kMinXHeightMm, kMaxXHeightMm))
-        ->excludes(x_height);
+        ->check(CLI::Range(kMinXHeightMm, kMaxXHeightMm));
   }
 }
 

@@ -42,13 +42,13 @@ TEST(EngineOptions, EveryOptionReachesTheLibrarysStruct) {
 
 TEST(EngineOptions, TheOldSpellingStillWorksButIsNotListed) {
   EXPECT_DOUBLE_EQ(app::engine_options(parse({"--size", "3.5"})).x_height_mm, 3.5);
-  EXPECT_THROW(parse({"--size", "3", "--x-height", "4"}), CLI::ExcludesError);
   CLI::App cli;
   app::EngineArgs e;
   app::add_engine_options(cli, e);
   const std::string help = cli.help();
   EXPECT_NE(help.find("--x-height"), std::string::npos);
   EXPECT_EQ(help.find("--size"), std::string::npos);
+  EXPECT_EQ(help.find("Excludes"), std::string::npos);
 }
 
 TEST(EngineOptions, OutOfRangeValuesAreRefused) {
