@@ -31,8 +31,8 @@ find_package(Threads REQUIRED)
 # parts of the system can grow independently.
 set(PENSCRIPT_PARTS
   firmware/core
-  src/ink src/text src/synth src/merge src/machine src/journal src/link src/vm src/plot src/pipeline
-  src/server src/fleet
+  src/paths src/ink src/svg src/text src/synth src/merge src/machine src/journal src/link src/vm
+  src/plot src/pipeline src/server src/fleet
   firmware/rp2040
   hardware
   bench

@@ -19,7 +19,7 @@
 #include "pipeline/block_writer.h"
 #include "pipeline/page_job.h"
 #include "pipeline/run.h"
-#include "plot/page.h"
+#include "plot/drawing_page.h"
 #include "plot/page_json.h"
 #if __has_include("vm/in_process_transport.h")
 #include "vm/in_process_transport.h"

@@ -1,4 +1,4 @@
-// The text blocks of a plot page (plot/page.h) written by the handwriting engines
+// The text blocks of a plot page (plot/drawing_page.h) written by the handwriting engines
 // (synth::make_engine, each made once): the block's own lines, one baseline under the other, as
 // written (no wrapping); blank lines keep their place.
 #pragma once
@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "plot/page.h"
+#include "plot/drawing_page.h"
 #include "synth/engine.h"
 
 namespace pipeline {

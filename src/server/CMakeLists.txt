@@ -17,6 +17,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/session.cpp)
   target_link_libraries(penscript_server PUBLIC penscript_server_base PkgConfig::HTTPLIB
                         nlohmann_json::nlohmann_json penscript_link penscript_vm penscript_text
                         penscript_synth penscript_plot penscript_journal penscript_pipeline
+                        penscript_paths
                         PRIVATE penscript_warnings)
   # The whole-request deadline on every connection (deadline_server.h).
   target_sources(penscript_server PRIVATE request_deadline.cpp deadline_stream.cpp

@@ -5,14 +5,14 @@
 find_package(Torch REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-add_library(penscript_rnn model_file.cpp layout.cpp dataset.cpp corpus_lines.cpp sampler.cpp
+add_library(penscript_rnn model_file.cpp network_shape.cpp dataset.cpp corpus_lines.cpp sampler.cpp
                          rehearsal.cpp resampling.cpp line_ink.cpp style.cpp style_file.cpp style_sample.cpp
                          adapt_options.cpp adapt_wire.cpp adapt_process.cpp torch_helper.cpp
                          rnn_engine.cpp style_inputs.cpp)
 target_include_directories(penscript_rnn PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(penscript_rnn PUBLIC penscript_ink penscript_corpus penscript_machine
+target_link_libraries(penscript_rnn PUBLIC penscript_ink penscript_corpus
                                            nlohmann_json::nlohmann_json
-                                    PRIVATE Eigen3::Eigen penscript_warnings)
+                                    PRIVATE Eigen3::Eigen penscript_paths penscript_warnings)
 # Where penscript-torch is when it is neither named by PENSCRIPT_TORCH_HELPER nor beside the
 # running executable (a test binary in a subfolder of the build): torch_helper.h.
 target_compile_definitions(penscript_rnn

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "synth/rnn/layout.h"
+#include "synth/rnn/network_shape.h"
 
 namespace synth::rnn {
 
