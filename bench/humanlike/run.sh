@@ -7,12 +7,7 @@
 #        [--figures docs/images] [--no-ocr]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+source bench/lib.sh
 BUILD=${BUILD:-build/bench-humanlike}
-LAUNCHER=()
-if command -v ccache >/dev/null; then
-  LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-fi
-cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPENSCRIPT_FIRMWARE=OFF -DBUILD_TESTING=OFF \
-  "${LAUNCHER[@]}" >/dev/null
-nice -n 15 cmake --build "$BUILD" --target humanlike_bench -j2
-OMP_WAIT_POLICY=PASSIVE OMP_THREAD_LIMIT=1 nice -n 15 "$BUILD/bench/humanlike/humanlike_bench" "$@"
+bench_build "$BUILD" humanlike_bench
+OMP_THREAD_LIMIT=1 bench_run "$BUILD/bench/humanlike/humanlike_bench" "$@"

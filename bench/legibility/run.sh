@@ -3,7 +3,7 @@
 # figure. Usage: bash bench/legibility/run.sh [legibility_bench options...]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+source bench/lib.sh
 BUILD=${BUILD:-build/bench-font}
-cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPENSCRIPT_TORCH=OFF -DPENSCRIPT_FIRMWARE=OFF >/dev/null
-cmake --build "$BUILD" --target legibility_bench -j2
-"$BUILD/bench/legibility/legibility_bench" "$@"
+bench_build "$BUILD" legibility_bench -DPENSCRIPT_TORCH=OFF
+bench_run "$BUILD/bench/legibility/legibility_bench" "$@"

@@ -5,12 +5,7 @@
 #        [--cer-seeds N] [--show-ocr] [--no-ocr]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+source bench/lib.sh
 BUILD=${BUILD:-build/bench-rnn}
-LAUNCHER=()
-if command -v ccache >/dev/null; then
-  LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-fi
-cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPENSCRIPT_FIRMWARE=OFF -DBUILD_TESTING=OFF \
-  "${LAUNCHER[@]}" >/dev/null
-nice -n 15 cmake --build "$BUILD" --target rnn_bench -j2
-OMP_WAIT_POLICY=PASSIVE OMP_THREAD_LIMIT=1 nice -n 15 "$BUILD/bench/rnn/rnn_bench" "$@"
+bench_build "$BUILD" rnn_bench
+OMP_THREAD_LIMIT=1 bench_run "$BUILD/bench/rnn/rnn_bench" "$@"

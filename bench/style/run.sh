@@ -7,20 +7,20 @@
 # `penscript corpus`'s pretraining data), instead of /work/corpus's held-out writers.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+source bench/lib.sh
 BUILD=${BUILD:-build/bench-rnn}
-cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPENSCRIPT_FIRMWARE=OFF -DBUILD_TESTING=OFF >/dev/null
 args=()
 heldout=0
 for a in "$@"; do
   if [ "$a" = --heldout-font ]; then heldout=1; else args+=("$a"); fi
 done
 if [ "$heldout" = 1 ]; then
-  cmake --build "$BUILD" --target style_bench penscript -j2
+  bench_build "$BUILD" "style_bench penscript"
   # 40 writers of the unseen font, 4 of them held out (about 50 lines each); deterministic.
   PENSCRIPT_DATA="$PWD/bench/style/heldout" "$BUILD/penscript" corpus -o "$BUILD/heldout-corpus" \
     --fonts EMSSociety --writers 40 --lines 2000 --seed 3
   args=(--corpus "$BUILD/heldout-corpus" "${args[@]}")
 else
-  cmake --build "$BUILD" --target style_bench -j2
+  bench_build "$BUILD" style_bench
 fi
-OMP_WAIT_POLICY=PASSIVE "$BUILD/bench/style/style_bench" "${args[@]}"
+bench_run "$BUILD/bench/style/style_bench" "${args[@]}"
