@@ -12,12 +12,15 @@
 #include <sstream>
 
 #include "bench/stroke_match.h"
+#include "link/tests/tamper.h"
 #include "machine/transform.h"
 #include "vm/in_process_transport.h"
 
 namespace {
 
 using link::StreamResult;
+using link_test::starts;
+using link_test::Tamper;
 
 constexpr double kTolMm = 0.05;  // a few steps (the default profile has 80 steps/mm)
 
@@ -120,39 +123,6 @@ TEST(Faults, ASwitchClosingMidMoveStopsWithAnAlarm) {
   EXPECT_EQ(m.doubled, 0u);
 }
 
-// A transport between the streamer and the VM that damages chosen lines: `on_write` sees each
-// write (one numbered line, or a resync's probes) and returns what goes out; `on_reply` sees each
-// complete reply line and may change it, or return false to lose it.
-class Tamper : public link::Transport {
- public:
-  explicit Tamper(link::Transport& inner) : inner_(inner) {}
-  std::function<std::string(const std::string&)> on_write;
-  std::function<bool(std::string&)> on_reply;
-  std::string written;  // everything that went out, after on_write
-
-  void write(const std::string& bytes) override {
-    const std::string out = on_write ? on_write(bytes) : bytes;
-    written += out;
-    inner_.write(out);
-  }
-  std::string read(double timeout_s) override {
-    partial_ += inner_.read(timeout_s);
-    std::string out;
-    size_t nl;
-    while ((nl = partial_.find('\n')) != std::string::npos) {
-      std::string line = partial_.substr(0, nl);
-      partial_.erase(0, nl + 1);
-      if (!on_reply || on_reply(line)) out += line + "\n";
-    }
-    return out;
-  }
-  double now_s() override { return inner_.now_s(); }
-
- private:
-  link::Transport& inner_;
-  std::string partial_;
-};
-
 struct Scripted {
   StreamResult result;
   ink::Ink trace;
@@ -187,10 +157,6 @@ Scripted run_tampered(const std::function<void(Tamper&)>& setup) {
 
 long line_of_move(size_t i) {
   return static_cast<long>(i) + 2;
-}
-
-bool starts(const std::string& s, const std::string& prefix) {
-  return s.rfind(prefix, 0) == 0;
 }
 
 void expect_same_drawing(const Scripted& s) {

@@ -9,11 +9,14 @@
 
 #include "fake_firmware.h"
 #include "link/streamer.h"
+#include "link/tests/tamper.h"
 
 namespace {
 
 using link::StreamResult;
 using link_test::FakeFirmware;
+using link_test::starts;
+using link_test::Tamper;
 
 constexpr int32_t kUp = 2717, kDown = 3532;
 
@@ -29,36 +32,6 @@ machine::Job job_of(int moves) {
   job.strokes = 1;
   return job;
 }
-
-// Between the streamer and the fake firmware: `on_write` may change what goes out, `on_reply`
-// each complete reply line coming back.
-class Tamper : public link::Transport {
- public:
-  explicit Tamper(link::Transport& inner) : inner_(inner) {}
-  std::function<std::string(const std::string&)> on_write;
-  std::function<void(std::string&)> on_reply;
-
-  void write(const std::string& bytes) override {
-    inner_.write(on_write ? on_write(bytes) : bytes);
-  }
-  std::string read(double timeout_s) override {
-    partial_ += inner_.read(timeout_s);
-    std::string out;
-    size_t nl;
-    while ((nl = partial_.find('\n')) != std::string::npos) {
-      std::string line = partial_.substr(0, nl);
-      partial_.erase(0, nl + 1);
-      if (on_reply) on_reply(line);
-      out += line + "\n";
-    }
-    return out;
-  }
-  double now_s() override { return inner_.now_s(); }
-
- private:
-  link::Transport& inner_;
-  std::string partial_;
-};
 
 struct Streamed {
   StreamResult result;
@@ -81,10 +54,6 @@ Streamed stream(FakeFirmware& fw, int moves, const std::function<void(Tamper&)>&
   r.reply_timeout_s = streamer.rtt().timeout_s();
   r.srtt_s = streamer.rtt().srtt_s();
   return r;
-}
-
-bool starts(const std::string& s, const std::string& prefix) {
-  return s.rfind(prefix, 0) == 0;
 }
 
 FakeFirmware firmware(int capacity, double latency_s) {
@@ -117,9 +86,10 @@ TEST(Recovery, ADamagedAnswerToTheLastLineIsProbedAtOnce) {
       fw, 60,
       [&](Tamper& t) {
         t.on_reply = [last_ok, done = false](std::string& l) mutable {
-          if (done || !starts(l, last_ok)) return;
+          if (done || !starts(l, last_ok)) return true;
           done = true;
           l[3] = 'J';  // "OK JD:61 FREE:..": no firmware message
+          return true;
         };
       },
       slow_timeouts());
