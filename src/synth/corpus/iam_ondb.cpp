@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "corpus.h"
+#include "synth/corpus/percentile.h"
 #include "synth/font/text_util.h"
 
 namespace synth::corpus {
@@ -46,12 +47,6 @@ bool tag_is(const std::string& text, size_t pos, const std::string& name) {
 }
 
 constexpr double kCoreSpreadInXHeights = 0.95;
-
-double percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  size_t i = static_cast<size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1));
-  return v[i];
-}
 
 }  // namespace
 

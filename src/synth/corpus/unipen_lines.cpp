@@ -6,6 +6,7 @@
 
 #include "ink/resample.h"
 #include "synth/corpus/detokenize.h"
+#include "synth/corpus/percentile.h"
 
 namespace synth::corpus::unipen {
 namespace {
@@ -16,12 +17,6 @@ constexpr double kDefaultPenUpSeconds = 0.15;
 // A word gap can be several x-heights wide; a stray point lies beyond this many vertical gaps.
 constexpr double kStrayHorizontalFactor = 4;
 constexpr double kMaxTabletRate = 1000;  // points per second
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[size_t(std::clamp(q, 0.0, 1.0) * double(v.size() - 1))];
-}
 
 // Capital (and digit) height over x-height in people's writing: about 1.5.
 constexpr double kCapitalsInXHeights = 1.5;
@@ -53,24 +48,11 @@ std::array<double, 2> mm_per_unit(const Settings& s) {
   return {x, y};
 }
 
-struct Box {
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-};
-Box box_of(const ink::Stroke& s) {
-  Box b;
-  for (const auto& p : s) {
-    b.x0 = std::min(b.x0, p.x);
-    b.x1 = std::max(b.x1, p.x);
-    b.y0 = std::min(b.y0, p.y);
-    b.y1 = std::max(b.y1, p.y);
-  }
-  return b;
-}
 // How far apart two strokes are, in units of the gap that makes a stroke stray: people leave wide
 // gaps between words, so a horizontal gap counts for less than a vertical one.
-double box_gap(const Box& a, const Box& b, double stray_vertical) {
-  const double dx = std::max({0.0, a.x0 - b.x1, b.x0 - a.x1});
-  const double dy = std::max({0.0, a.y0 - b.y1, b.y0 - a.y1});
+double box_gap(const ink::Box& a, const ink::Box& b, double stray_vertical) {
+  const double dx = std::max({0.0, a.min_x - b.max_x, b.min_x - a.max_x});
+  const double dy = std::max({0.0, a.min_y - b.max_y, b.min_y - a.max_y});
   return std::max(dx / (kStrayHorizontalFactor * stray_vertical), dy / stray_vertical);
 }
 
@@ -175,20 +157,16 @@ int vote_y_down(const std::vector<Component>& strokes) {
 }
 
 double raw_width_ratio(const std::vector<Component>& strokes, size_t chars) {
-  Box b;
-  bool any = false;
+  ink::Ink raw;  // in millimetres, as the tablet has y
   for (const Component& c : strokes) {
     const auto unit = mm_per_unit(c.settings);
-    for (const auto& p : c.xy) {
-      any = true;
-      b.x0 = std::min(b.x0, p[0] * unit[0]);
-      b.x1 = std::max(b.x1, p[0] * unit[0]);
-      b.y0 = std::min(b.y0, p[1] * unit[1]);
-      b.y1 = std::max(b.y1, p[1] * unit[1]);
-    }
+    ink::Stroke s;
+    for (const auto& p : c.xy) s.push_back({p[0] * unit[0], p[1] * unit[1], 0});
+    raw.strokes.push_back(std::move(s));
   }
-  if (!any || chars == 0 || b.y1 <= b.y0) return 0;
-  return (b.x1 - b.x0) / (b.y1 - b.y0) / double(chars);
+  const ink::Box b = ink::bounds(raw);
+  if (chars == 0 || !(b.height() > 0)) return 0;
+  return b.width() / b.height() / double(chars);
 }
 
 CleanLine clean_line(const std::vector<Component>& strokes, const std::string& label,
@@ -216,8 +194,9 @@ CleanLine clean_line(const std::vector<Component>& strokes, const std::string& l
   // normalisation took for the x-height: bring it to the capitals' height in a mixed line.
   if (mostly_capitals(out.text)) ink::scale(out.ink, 1.0 / kCapitalsInXHeights);
   const double xh = o.x_height_mm;
-  std::vector<Box> boxes;
-  for (const auto& s : out.ink.strokes) boxes.push_back(box_of(s));
+  std::vector<ink::Box> boxes;
+  for (const auto& s : out.ink.strokes)
+    boxes.push_back(ink::bounds(ink::Ink{"", {s}}));  // the box of that one stroke
   for (size_t i = 0; i < boxes.size() && boxes.size() > 1; ++i) {
     double nearest = 1e300;
     for (size_t j = 0; j < boxes.size(); ++j)
