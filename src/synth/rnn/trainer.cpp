@@ -260,6 +260,13 @@ Evaluation evaluate(Network& net, const std::vector<Example>& examples, size_t b
   return e;
 }
 
+// A new training log: its header line only. Each step's row follows it in `train`.
+void start_log(const std::string& path) {
+  std::ofstream(path, std::ios::trunc)
+      << "step,epoch,train_nats_per_point,train_nats_per_line,valid_nats_per_point,"
+         "valid_nats_per_line,grad_norm,wall_seconds\n";
+}
+
 // Keeps the log's rows up to `step` (a resumed run rewrites what came after its checkpoint).
 void truncate_log(const std::string& path, int64_t step) {
   std::ifstream in(path);
@@ -364,9 +371,6 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
     record["warm_start"] = {{"from", options.init_model_path},
                             {"its_training", init.header.value("training", nlohmann::json())}};
     say("warm start from " + options.init_model_path);
-    std::ofstream(log_path, std::ios::trunc)
-        << "step,epoch,train_nats_per_point,train_nats_per_line,valid_nats_per_point,"
-           "valid_nats_per_line,grad_norm,wall_seconds\n";
   } else {
     ModelInfo info;
     info.sizes = options.sizes;
@@ -374,10 +378,8 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
     info.norm = offset_statistics(train_lines);
     if (info.alphabet.empty()) throw std::runtime_error("the training lines have no text");
     net = initialise(info, options.seed);
-    std::ofstream(log_path, std::ios::trunc)
-        << "step,epoch,train_nats_per_point,train_nats_per_line,valid_nats_per_point,"
-           "valid_nats_per_line,grad_norm,wall_seconds\n";
   }
+  if (!options.resume) start_log(log_path);  // a resumed run keeps its log's rows up to its step
   const ModelInfo& info = net.info;
 
   std::vector<Example> train_ex, valid_ex;
