@@ -34,140 +34,145 @@ ink::Ink ink_from_json(const json& j) {
   return ink;
 }
 
-// JSON has no NaN or infinity (nlohmann writes null): a loss that diverged comes back as NaN.
-double number(const json& j, const char* key) {
-  const json& v = j.at(key);
-  return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
+// Each struct's fields are listed once, as (key, member) pairs given to a visitor: Put writes
+// them into a JSON object and Get reads them back, so the two directions cannot drift apart.
+struct Put {
+  json& j;
+  template <class T>
+  void operator()(const char* key, const T& v) const {
+    j[key] = v;
+  }
+  void operator()(const char* key, const Trainable& t) const { j[key] = trainable_name(t); }
+  void operator()(const char* key, const ink::Ink& ink) const { j[key] = ink_to_json(ink); }
+};
+
+struct Get {
+  const json& j;
+  template <class T>
+  void operator()(const char* key, T& v) const {
+    v = j.at(key).get<T>();
+  }
+  // JSON has no NaN or infinity (nlohmann writes null): a loss that diverged comes back as NaN.
+  void operator()(const char* key, double& v) const {
+    const json& x = j.at(key);
+    v = x.is_null() ? std::numeric_limits<double>::quiet_NaN() : x.get<double>();
+  }
+  void operator()(const char* key, Trainable& t) const {
+    t = parse_trainable(j.at(key).get<std::string>());
+  }
+  void operator()(const char* key, ink::Ink& ink) const { ink = ink_from_json(j.at(key)); }
+};
+
+// `O` is the struct or the struct const, `V` a Put or a Get.
+template <class O, class V>
+void options_fields(O& o, const V& v) {
+  v("model_path", o.model_path);
+  v("style", o.style);
+  v("output", o.output);
+  v("steps", o.steps);
+  v("learning_rate", o.learning_rate);
+  v("clip_norm", o.clip_norm);
+  v("trainable", o.trainable);
+  v("heldout", o.heldout);
+  v("validate_every", o.validate_every);
+  v("patience", o.patience);
+  v("augment", o.augment);
+  v("max_seconds", o.max_seconds);
+  v("seed", o.seed);
+  v("threads", o.threads);
+  v("l2_sp", o.l2_sp);
+  v("rehearsal", o.rehearsal);
+}
+
+template <class S, class V>
+void sample_fields(S& s, const V& v) {
+  v("text", s.text);
+  v("label", s.label);
+  v("x_height", s.x_height);
+  v("ink", s.ink);
+}
+
+template <class P, class V>
+void progress_fields(P& p, const V& v) {
+  v("step", p.step);
+  v("total", p.total);
+  v("train_loss", p.train_loss);
+  v("batch_lines", p.batch_lines);
+  v("heldout_loss", p.heldout_loss);
+  v("evaluated", p.evaluated);
+  v("best_heldout", p.best_heldout);
+  v("rehearsal_loss", p.rehearsal_loss);
+  v("best_step", p.best_step);
+  v("seconds", p.seconds);
+}
+
+template <class R, class V>
+void result_fields(R& r, const V& v) {
+  v("path", r.path);
+  v("saved", r.saved);
+  v("cancelled", r.cancelled);
+  v("stopped_early", r.stopped_early);
+  v("steps", r.steps);
+  v("best_step", r.best_step);
+  v("train_before", r.train_before);
+  v("train_after", r.train_after);
+  v("heldout_before", r.heldout_before);
+  v("heldout_after", r.heldout_after);
+  v("rehearsal_before", r.rehearsal_before);
+  v("rehearsal_after", r.rehearsal_after);
+  v("train_lines", r.train_lines);
+  v("heldout_lines", r.heldout_lines);
+  v("heldout_samples", r.heldout_samples);
+  v("priming_text", r.priming_text);
+  v("seconds", r.seconds);
 }
 
 }  // namespace
 
 json request_to_json(const AdaptRequest& request) {
-  const AdaptOptions& o = request.options;
+  json options = json::object();
+  options_fields(request.options, Put{options});
   json samples = json::array();
-  for (const StyleSample& s : request.samples)
-    samples.push_back({{"text", s.text},
-                       {"label", s.label},
-                       {"x_height", s.x_height},
-                       {"ink", ink_to_json(s.ink)}});
-  return {{"options",
-           {{"model_path", o.model_path},
-            {"style", o.style},
-            {"output", o.output},
-            {"steps", o.steps},
-            {"learning_rate", o.learning_rate},
-            {"clip_norm", o.clip_norm},
-            {"trainable", trainable_name(o.trainable)},
-            {"heldout", o.heldout},
-            {"validate_every", o.validate_every},
-            {"patience", o.patience},
-            {"augment", o.augment},
-            {"max_seconds", o.max_seconds},
-            {"seed", o.seed},
-            {"threads", o.threads},
-            {"l2_sp", o.l2_sp},
-            {"rehearsal", o.rehearsal}}},
-          {"samples", samples}};
+  for (const StyleSample& s : request.samples) {
+    json sample = json::object();
+    sample_fields(s, Put{sample});
+    samples.push_back(std::move(sample));
+  }
+  return {{"options", std::move(options)}, {"samples", std::move(samples)}};
 }
 
 AdaptRequest request_from_json(const json& j) {
   AdaptRequest r;
-  const json& o = j.at("options");
-  AdaptOptions& a = r.options;
-  a.model_path = o.at("model_path").get<std::string>();
-  a.style = o.at("style").get<std::string>();
-  a.output = o.at("output").get<std::string>();
-  a.steps = o.at("steps").get<int>();
-  a.learning_rate = o.at("learning_rate").get<double>();
-  a.clip_norm = o.at("clip_norm").get<double>();
-  a.trainable = parse_trainable(o.at("trainable").get<std::string>());
-  a.heldout = o.at("heldout").get<size_t>();
-  a.validate_every = o.at("validate_every").get<int>();
-  a.patience = o.at("patience").get<int>();
-  a.augment = o.at("augment").get<bool>();
-  a.max_seconds = o.at("max_seconds").get<double>();
-  a.seed = o.at("seed").get<uint64_t>();
-  a.threads = o.at("threads").get<int>();
-  a.l2_sp = o.at("l2_sp").get<double>();
-  a.rehearsal = o.at("rehearsal").get<size_t>();
+  options_fields(r.options, Get{j.at("options")});
   for (const json& s : j.at("samples")) {
     StyleSample sample;
-    sample.text = s.at("text").get<std::string>();
-    sample.label = s.at("label").get<std::string>();
-    sample.x_height = s.at("x_height").get<double>();
-    sample.ink = ink_from_json(s.at("ink"));
+    sample_fields(sample, Get{s});
     r.samples.push_back(std::move(sample));
   }
   return r;
 }
 
 json progress_to_json(const AdaptProgress& p) {
-  return {{"step", p.step},
-          {"total", p.total},
-          {"train_loss", p.train_loss},
-          {"batch_lines", p.batch_lines},
-          {"heldout_loss", p.heldout_loss},
-          {"evaluated", p.evaluated},
-          {"best_heldout", p.best_heldout},
-          {"rehearsal_loss", p.rehearsal_loss},
-          {"best_step", p.best_step},
-          {"seconds", p.seconds}};
+  json j = json::object();
+  progress_fields(p, Put{j});
+  return j;
 }
 
 AdaptProgress progress_from_json(const json& j) {
   AdaptProgress p;
-  p.step = j.at("step").get<int>();
-  p.total = j.at("total").get<int>();
-  p.train_loss = number(j, "train_loss");
-  p.batch_lines = j.at("batch_lines").get<size_t>();
-  p.heldout_loss = number(j, "heldout_loss");
-  p.evaluated = j.at("evaluated").get<bool>();
-  p.best_heldout = number(j, "best_heldout");
-  p.rehearsal_loss = number(j, "rehearsal_loss");
-  p.best_step = j.at("best_step").get<int>();
-  p.seconds = number(j, "seconds");
+  progress_fields(p, Get{j});
   return p;
 }
 
 json result_to_json(const AdaptResult& r) {
-  return {{"path", r.path},
-          {"saved", r.saved},
-          {"cancelled", r.cancelled},
-          {"stopped_early", r.stopped_early},
-          {"steps", r.steps},
-          {"best_step", r.best_step},
-          {"train_before", r.train_before},
-          {"train_after", r.train_after},
-          {"heldout_before", r.heldout_before},
-          {"heldout_after", r.heldout_after},
-          {"rehearsal_before", r.rehearsal_before},
-          {"rehearsal_after", r.rehearsal_after},
-          {"train_lines", r.train_lines},
-          {"heldout_lines", r.heldout_lines},
-          {"heldout_samples", r.heldout_samples},
-          {"priming_text", r.priming_text},
-          {"seconds", r.seconds}};
+  json j = json::object();
+  result_fields(r, Put{j});
+  return j;
 }
 
 AdaptResult result_from_json(const json& j) {
   AdaptResult r;
-  r.path = j.at("path").get<std::string>();
-  r.saved = j.at("saved").get<bool>();
-  r.cancelled = j.at("cancelled").get<bool>();
-  r.stopped_early = j.at("stopped_early").get<bool>();
-  r.steps = j.at("steps").get<int>();
-  r.best_step = j.at("best_step").get<int>();
-  r.train_before = number(j, "train_before");
-  r.train_after = number(j, "train_after");
-  r.heldout_before = number(j, "heldout_before");
-  r.heldout_after = number(j, "heldout_after");
-  r.rehearsal_before = number(j, "rehearsal_before");
-  r.rehearsal_after = number(j, "rehearsal_after");
-  r.train_lines = j.at("train_lines").get<size_t>();
-  r.heldout_lines = j.at("heldout_lines").get<size_t>();
-  r.heldout_samples = j.at("heldout_samples").get<std::vector<size_t>>();
-  r.priming_text = j.at("priming_text").get<std::string>();
-  r.seconds = number(j, "seconds");
+  result_fields(r, Get{j});
   return r;
 }
 
