@@ -138,6 +138,7 @@ void Stepper::start_next_block() {
         e.kind = Event::Kind::kDone;
         e.id = b.id;
         if (!report(e)) return;
+        ++motions_done_;
       }
       queue_.tail.store(tail + 1, std::memory_order_release);
       continue;
@@ -210,6 +211,7 @@ void Stepper::finish_block() {
     for (int a = 0; a < kAxisCount; ++a) e.drift[a] = home_drift_[a];
   }
   report(e);
+  ++motions_done_;
   queue_.tail.store(queue_.tail.load(std::memory_order_relaxed) + 1, std::memory_order_release);
   block_ = nullptr;
   stage_ = Stage::kNone;

@@ -38,6 +38,9 @@ class Stepper {
   // after a block has finished is the speed it ended at.
   const Block* block() const { return block_; }
   uint32_t speed_v2() const { return v2_; }
+  // The MOVE and HOME commands finished since begin() (a move dropped after an alarm is not):
+  // the virtual machine places faults by it (vm/faults.h, reset-after-move).
+  uint32_t motions_done() const { return motions_done_; }
 
  private:
   enum class Stage : uint8_t {
@@ -77,6 +80,7 @@ class Stepper {
   uint32_t next_due_ = 0;      // when the next step event is due (micros)
   uint32_t last_step_us_ = 0;  // for the idle switch-off
   bool energized_ = false;
+  uint32_t motions_done_ = 0;
   uint8_t phase_[kAxisCount] = {0, 0, 0};  // index into kHalfStepPattern, kept while coils are off
 
   // Moves.

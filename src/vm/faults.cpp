@@ -8,7 +8,8 @@ namespace vm {
 
 bool FaultSpec::any() const {
   return drop > 0 || corrupt > 0 || dup > 0 || skip > 0 || !reset_at_s.empty() ||
-         !close_at_s.empty() || !switch_at.empty();
+         !close_at_s.empty() || !switch_at.empty() || !reset_after_move.empty() ||
+         !close_after_move.empty();
 }
 
 namespace {
@@ -33,6 +34,14 @@ double seconds(const std::string& key, const std::string& value) {
   const double t = parse_number(key, value);
   if (t < 0 || t > 1e7) throw FaultSpecError("faults: " + key + "=" + value + " must be 0..1e7 s");
   return t;
+}
+
+uint64_t move_number(const std::string& key, const std::string& value) {
+  const double n = parse_number(key, value);
+  if (n < 1 || n != std::floor(n) || n > 1e12) {
+    throw FaultSpecError("faults: " + key + "=" + value + " must be a move number, 1 or more");
+  }
+  return static_cast<uint64_t>(n);
 }
 
 SwitchFault switch_fault(const std::string& value) {
@@ -74,6 +83,10 @@ FaultSpec parse_faults(const std::string& text) {
       spec.close_at_s.push_back(seconds(key, value));
     } else if (key == "switch-at") {
       spec.switch_at.push_back(switch_fault(value));
+    } else if (key == "reset-after-move") {
+      spec.reset_after_move.push_back(move_number(key, value));
+    } else if (key == "close-after-move") {
+      spec.close_after_move.push_back(move_number(key, value));
     } else if (key == "seed") {
       const double s = parse_number(key, value);
       if (s < 0 || s != std::floor(s) || s > 9e15) {
@@ -83,7 +96,8 @@ FaultSpec parse_faults(const std::string& text) {
     } else {
       throw FaultSpecError(
           "faults: unknown key '" + key +
-          "' (known: drop, corrupt, dup, skip, reset-at, close-at, switch-at, seed)");
+          "' (known: drop, corrupt, dup, skip, reset-at, close-at, switch-at, reset-after-move, "
+          "close-after-move, seed)");
     }
   }
   return spec;
@@ -108,6 +122,8 @@ std::string to_string(const FaultSpec& spec) {
         << "xyz"[f.axis] << "@" << f.at_s;
     sep = ",";
   }
+  for (uint64_t n : spec.reset_after_move) put("reset-after-move", static_cast<double>(n));
+  for (uint64_t n : spec.close_after_move) put("close-after-move", static_cast<double>(n));
   if (spec.seed != 1) put("seed", static_cast<double>(spec.seed));
   return out.str();
 }

@@ -46,6 +46,10 @@ VirtualMachine::VirtualMachine(VmOptions options)
   std::stable_sort(events_.begin(), events_.end(), [](const Event& a, const Event& b) {
     return a.at_us > b.at_us;
   });  // soonest last
+  for (uint64_t n : f.reset_after_move) move_faults_.push_back({n, false});
+  for (uint64_t n : f.close_after_move) move_faults_.push_back({n, true});
+  std::stable_sort(move_faults_.begin(), move_faults_.end(),
+                   [](const MoveFault& a, const MoveFault& b) { return a.after > b.after; });
   boot();
 }
 
@@ -70,6 +74,7 @@ void VirtualMachine::boot() {
 }
 
 void VirtualMachine::reset() {
+  motions_before_ += firmware_->stepper().motions_done();
   for (int a = 0; a < 3; ++a) mechanism_.set_coils(a, 0, now_us_);  // pins float: coils off
   hal_->rx().clear();
   hal_->tx().clear();
@@ -142,6 +147,16 @@ void VirtualMachine::apply_due_faults() {
   }
 }
 
+// Straight after the service() that finished the motion, before a poll() can report it.
+void VirtualMachine::apply_move_faults() {
+  while (!move_faults_.empty() &&
+         motions_before_ + firmware_->stepper().motions_done() >= move_faults_.back().after) {
+    if (move_faults_.back().close) link_closed_ = true;
+    move_faults_.pop_back();
+    reset();
+  }
+}
+
 void VirtualMachine::step() {
   apply_due_faults();
   if (now_us_ >= next_service_us_) {
@@ -149,6 +164,7 @@ void VirtualMachine::step() {
     junctions_.observe(firmware_->stepper());
     ++counts_.services;
     next_service_us_ = now_us_ + std::max<uint32_t>(wait, 1);
+    apply_move_faults();
   }
   if (now_us_ >= next_poll_us_) {
     const auto free_before = firmware_->queue_free();

@@ -121,6 +121,15 @@ class VirtualMachine {
     int axis;
   };
   std::vector<Event> events_;
+  // Faults placed by move number (FaultSpec::reset_after_move), soonest last, and the motions
+  // finished by the firmwares before the one now running (a reset starts a new count).
+  struct MoveFault {
+    uint64_t after;
+    bool close;
+  };
+  std::vector<MoveFault> move_faults_;
+  uint64_t motions_before_ = 0;
+  void apply_move_faults();
   VmStats counts_;
   JunctionMeter junctions_;
 };

@@ -26,6 +26,17 @@ TEST(FaultSpec, ParsesEveryKey) {
   EXPECT_TRUE(s.any());
 }
 
+TEST(FaultSpec, ParsesFaultsPlacedByMoveNumber) {
+  const vm::FaultSpec s =
+      vm::parse_faults("reset-after-move=120,reset-after-move=7,close-after-move=300");
+  EXPECT_EQ(s.reset_after_move, (std::vector<uint64_t>{120, 7}));
+  EXPECT_EQ(s.close_after_move, (std::vector<uint64_t>{300}));
+  EXPECT_TRUE(s.any());
+  const vm::FaultSpec back = vm::parse_faults(vm::to_string(s));
+  EXPECT_EQ(back.reset_after_move, s.reset_after_move);
+  EXPECT_EQ(back.close_after_move, s.close_after_move);
+}
+
 TEST(FaultSpec, RoundTripsThroughItsSpelling) {
   vm::FaultSpec s = vm::parse_faults("dup=0.25,switch-at=z@1.5,close-at=3,seed=99");
   vm::FaultSpec back = vm::parse_faults(vm::to_string(s));
@@ -54,6 +65,8 @@ TEST(FaultSpec, BadInputGivesAClearError) {
   EXPECT_NE(message("reset-at=-1").find("reset-at"), std::string::npos);
   EXPECT_NE(message("seed=1.5").find("whole number"), std::string::npos);
   EXPECT_NE(message("drop=nan").find("not a number"), std::string::npos);
+  EXPECT_NE(message("reset-after-move=0").find("move number"), std::string::npos);
+  EXPECT_NE(message("close-after-move=2.5").find("move number"), std::string::npos);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "firmware/core/firmware.h"
+#include "vm/faults.h"
 #include "vm_driver.h"
 
 namespace {
@@ -75,6 +76,46 @@ TEST(VirtualMachine, SkipsOnlyTimeInWhichNothingCanHappen) {
   EXPECT_TRUE(machine.skip_quiet_until(500 * 1000000ull));
   EXPECT_EQ(machine.now_us(), 400 * 1000000ull);
   EXPECT_EQ(host.next_line().rfind("READY PENSCRIPT", 0), 0u);
+  EXPECT_EQ(machine.stats().resets, 1u);
+}
+
+// Placed by move number, a reset strikes as the firmware finishes that motion (HOME is the first),
+// before it reports it: the carriage is at that move's end and its DONE never comes.
+TEST(VirtualMachine, AResetAfterAMoveStrikesAsThatMoveEnds) {
+  vm::VmOptions o = default_options();
+  o.faults = vm::parse_faults("reset-after-move=3");
+  vm::VirtualMachine machine(o);
+  const machine::Profile& p = machine.options().profile;
+  vmtest::Driver host(machine);
+  ASSERT_EQ(host.next_line().rfind("READY PENSCRIPT", 0), 0u);
+  host.command("HOME");
+  ASSERT_NE(host.wait_for("DONE ID:1", 120), "");
+  for (const std::string& m :
+       {move_to(p, 20, 20, false), move_to(p, 30, 20, false), move_to(p, 40, 20, false)}) {
+    ASSERT_EQ(host.command(m).rfind("OK ID:", 0), 0u) << m;
+  }
+  ASSERT_NE(host.wait_for("DONE ID:2", 60), "");
+  EXPECT_EQ(host.wait_for("READY PENSCRIPT", 60).rfind("READY PENSCRIPT", 0), 0u);
+  for (const std::string& l : host.skipped) EXPECT_EQ(l.rfind("DONE", 0), std::string::npos) << l;
+  EXPECT_EQ(machine.stats().resets, 1u);
+  EXPECT_NEAR(machine.mechanism().position_mm(0), 30 + p.page_offset_x_mm,
+              p.axes[0].backlash_mm + 1 / p.axes[0].steps_per_mm());
+  EXPECT_FALSE(machine.link_closed());
+  // Once only: the motions after it run on.
+  host.command("HOME");
+  ASSERT_NE(host.wait_for("DONE ID:1", 120), "");
+  EXPECT_EQ(machine.stats().resets, 1u);
+}
+
+TEST(VirtualMachine, ACloseAfterAMovePullsTheCableAsThatMoveEnds) {
+  vm::VmOptions o = default_options();
+  o.faults = vm::parse_faults("close-after-move=1");
+  vm::VirtualMachine machine(o);
+  vmtest::Driver host(machine);
+  ASSERT_EQ(host.next_line().rfind("READY PENSCRIPT", 0), 0u);
+  host.command("HOME");
+  EXPECT_EQ(host.wait_for("DONE ID:1", 120), "");
+  EXPECT_TRUE(machine.link_closed());
   EXPECT_EQ(machine.stats().resets, 1u);
 }
 
