@@ -28,6 +28,38 @@ std::string move_to(const machine::Profile& p, double x, double y, bool down) {
          " Z:" + std::to_string(std::lround(z * p.axes[2].steps_per_mm()));
 }
 
+// The MOVEs that draw `path` with the pen down, from a pen-up travel to its start to the lift at
+// its end; `and_back`: then back along it to its start before the lift.
+std::vector<std::string> drawing_moves(const machine::Profile& p,
+                                       const std::vector<std::pair<double, double>>& path,
+                                       bool and_back = false) {
+  std::vector<std::string> moves = {move_to(p, path[0].first, path[0].second, false),
+                                    move_to(p, path[0].first, path[0].second, true)};
+  for (size_t i = 1; i < path.size(); ++i)
+    moves.push_back(move_to(p, path[i].first, path[i].second, true));
+  if (and_back)
+    for (size_t i = path.size() - 1; i-- > 0;)
+      moves.push_back(move_to(p, path[i].first, path[i].second, true));
+  const auto& end = and_back ? path.front() : path.back();
+  moves.push_back(move_to(p, end.first, end.second, false));
+  return moves;
+}
+
+// The drawn stroke is the figure within `tolerance`: no point further from it, and every vertex
+// reached.
+void expect_traces(const ink::Stroke& drawn, const Figure& figure, double tolerance) {
+  for (const ink::Point& pt : drawn) {
+    EXPECT_LE(vmtest::figure_distance(pt.x, pt.y, figure), tolerance) << pt.x << "," << pt.y;
+  }
+  for (const auto& path : figure)
+    for (const auto& corner : path) {
+      double nearest = INFINITY;
+      for (const ink::Point& pt : drawn)
+        nearest = std::fmin(nearest, std::hypot(pt.x - corner.first, pt.y - corner.second));
+      EXPECT_LE(nearest, tolerance) << corner.first << "," << corner.second;
+    }
+}
+
 TEST(VirtualMachine, BootsWithTheBannerAndHomes) {
   vm::VirtualMachine machine(default_options());
   vmtest::Driver host(machine);
@@ -127,29 +159,15 @@ TEST(VirtualMachine, DrawsASquareWithinAStepAndTheBacklash) {
   host.command("HOME");
   ASSERT_NE(host.wait_for("DONE ID:1", 120), "");
   const Figure square = {{{20, 20}, {40, 20}, {40, 40}, {20, 40}, {20, 20}}};
-  std::vector<std::string> moves = {move_to(p, 20, 20, false), move_to(p, 20, 20, true)};
-  for (size_t i = 1; i < square[0].size(); ++i) {
-    moves.push_back(move_to(p, square[0][i].first, square[0][i].second, true));
-  }
-  moves.push_back(move_to(p, 20, 20, false));
-  for (const std::string& m : moves) ASSERT_EQ(host.command(m).rfind("OK ID:", 0), 0u) << m;
+  for (const std::string& m : drawing_moves(p, square[0]))
+    ASSERT_EQ(host.command(m).rfind("OK ID:", 0), 0u) << m;
   ASSERT_TRUE(machine.run_until_idle(120000000));
 
   const ink::Ink trace = machine.trace();
   ASSERT_EQ(trace.strokes.size(), 1u);
   const double step = 1 / p.axes[0].steps_per_mm();
   const double tolerance = std::hypot(step + p.axes[0].backlash_mm, step + p.axes[1].backlash_mm);
-  for (const ink::Point& pt : trace.strokes[0]) {
-    EXPECT_LE(vmtest::figure_distance(pt.x, pt.y, square), tolerance) << pt.x << "," << pt.y;
-  }
-  // And it is the whole square: every corner was reached.
-  for (const auto& corner : square[0]) {
-    double nearest = INFINITY;
-    for (const ink::Point& pt : trace.strokes[0]) {
-      nearest = std::fmin(nearest, std::hypot(pt.x - corner.first, pt.y - corner.second));
-    }
-    EXPECT_LE(nearest, tolerance) << corner.first << "," << corner.second;
-  }
+  expect_traces(trace.strokes[0], square, tolerance);  // and the whole square: every corner
   EXPECT_NEAR(ink::pen_down_length(trace), 80, 4 * tolerance);
   const vm::VmStats s = machine.stats();
   for (int a = 0; a < 3; ++a) {
@@ -217,31 +235,15 @@ TEST(VirtualMachine, WithCompensationASquareBothWaysRoundIsWithinSteps) {
   host.command("HOME");
   ASSERT_NE(host.wait_for("DONE ID:1", 120), "");
   const Figure square = {{{20, 20}, {30, 20}, {30, 30}, {20, 30}, {20, 20}}};
-  std::vector<std::string> moves = {move_to(p, 20, 20, false), move_to(p, 20, 20, true)};
-  for (size_t i = 1; i < square[0].size(); ++i) {
-    moves.push_back(move_to(p, square[0][i].first, square[0][i].second, true));
-  }
-  for (size_t i = square[0].size() - 1; i-- > 0;) {
-    moves.push_back(move_to(p, square[0][i].first, square[0][i].second, true));
-  }
-  moves.push_back(move_to(p, 20, 20, false));
-  for (const std::string& m : moves) ASSERT_EQ(host.command(m).rfind("OK ID:", 0), 0u) << m;
+  for (const std::string& m : drawing_moves(p, square[0], true))
+    ASSERT_EQ(host.command(m).rfind("OK ID:", 0), 0u) << m;
   ASSERT_TRUE(machine.run_until_idle(120000000));
   const ink::Ink trace = machine.trace();
   ASSERT_EQ(trace.strokes.size(), 1u);
   const double step = 1 / p.axes[0].steps_per_mm();
   ASSERT_GT(p.axes[0].backlash_mm, 10 * step);
   const double tolerance = std::hypot(2 * step, 2 * step);
-  for (const ink::Point& pt : trace.strokes[0]) {
-    EXPECT_LE(vmtest::figure_distance(pt.x, pt.y, square), tolerance) << pt.x << "," << pt.y;
-  }
-  for (const auto& corner : square[0]) {
-    double nearest = INFINITY;
-    for (const ink::Point& pt : trace.strokes[0]) {
-      nearest = std::fmin(nearest, std::hypot(pt.x - corner.first, pt.y - corner.second));
-    }
-    EXPECT_LE(nearest, tolerance) << corner.first << "," << corner.second;
-  }
+  expect_traces(trace.strokes[0], square, tolerance);
 }
 
 TEST(VirtualMachine, ResetLosesThePositionAndSaysHelloAgain) {
