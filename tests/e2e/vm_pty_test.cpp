@@ -3,11 +3,6 @@
 // bad commands that must each get an ERR and move nothing, and the trace it writes compared with
 // the figure that was sent: every point within one step plus the backlash.
 #include <gtest/gtest.h>
-#include <poll.h>
-#include <signal.h>
-#include <spawn.h>
-#include <stdlib.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -20,60 +15,17 @@
 #include <thread>
 #include <vector>
 
+#include "child_process.h"
 #include "ink/ink_json.h"
 #include "line_reader.h"
 #include "link/posix_io.h"
 #include "machine/profile.h"
-
-extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using Path = std::vector<std::pair<double, double>>;  // paper mm
-
-// The VM as a child process; SIGTERM and reaped on destruction whatever happens in the test.
-struct VmProcess {
-  pid_t pid = -1;
-  int out = -1;  // its stdout
-  ~VmProcess() {
-    if (pid > 0) {
-      kill(pid, SIGKILL);
-      waitpid(pid, nullptr, 0);
-    }
-    if (out >= 0) close(out);
-  }
-  // Sends SIGTERM and waits up to 5 s; the exit status, or -1.
-  int terminate() {
-    kill(pid, SIGTERM);
-    const auto end = Clock::now() + std::chrono::seconds(5);
-    int status = 0;
-    while (Clock::now() < end) {
-      if (waitpid(pid, &status, WNOHANG) == pid) {
-        pid = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return -1;
-  }
-};
-
-// One line from fd (without its LF) within timeout_s, or "".
-std::string read_line(int fd, double timeout_s) {
-  std::string line;
-  const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
-  while (Clock::now() < end) {
-    pollfd p{fd, POLLIN, 0};
-    if (::poll(&p, 1, 20) <= 0) continue;
-    char c;
-    if (::read(fd, &c, 1) != 1) return "";
-    if (c == '\n') return line;
-    line += c;
-  }
-  return "";
-}
 
 // Reads the machine's lines off the pty.
 class Port {
@@ -144,26 +96,14 @@ TEST(VmEndToEnd, DrawsACircleAndASquareOverThePseudoTerminal) {
   const std::string trace_path = (dir / "T.json").string();
 
   // Start near home so that homing is short; --speed 50 runs a minute of drawing in about a second.
-  VmProcess vm;
-  int pipe_fds[2];
-  ASSERT_EQ(pipe(pipe_fds), 0);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
-  std::vector<std::string> args = {PENSCRIPT_BIN, "vm",       "--speed", "50",
-                                   "--trace",     trace_path, "--start", "12,15,4"};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  ASSERT_EQ(posix_spawn(&vm.pid, PENSCRIPT_BIN, &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
-  close(pipe_fds[1]);
-  vm.out = pipe_fds[0];
+  e2e::ChildProcess vm;
+  ASSERT_EQ(
+      vm.start({PENSCRIPT_BIN, "vm", "--speed", "50", "--trace", trace_path, "--start", "12,15,4"}),
+      "");
 
   // Generous: the full penscript binary (libtorch, ASan) can take many seconds to start on a
   // loaded machine. The timeouts here are upper bounds, never expectations.
-  const std::string first = read_line(vm.out, 90);
+  const std::string first = vm.read_line(90);
   ASSERT_EQ(first.rfind("serial: /dev/pts/", 0), 0u) << "first line: " << first;
   const int fd = open_raw(first.substr(8));
   ASSERT_GE(fd, 0) << first;

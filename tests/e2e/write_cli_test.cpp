@@ -7,26 +7,17 @@
 #include <fstream>
 #include <sstream>
 
+#include "command_run.h"
 #include "ink/ink_json.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int rc;
-  std::string output;
-};
+using e2e::CommandRun;
 
 CommandRun penscript(const std::string& args, const fs::path& dir) {
-  const fs::path log = dir / "log.txt";
-  const std::string cmd =
-      std::string(PENSCRIPT_BIN) + " write " + args + " > " + log.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return {rc, s.str()};
+  return e2e::run_logged(std::string(PENSCRIPT_BIN) + " write " + args, dir / "log.txt");
 }
 
 class WriteCli : public ::testing::Test {

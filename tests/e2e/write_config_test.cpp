@@ -3,43 +3,22 @@
 // its CONFIG listing then shows the profile's values; a profile the firmware refuses stops the
 // job before anything moves, naming the setting and the key.
 #include <gtest/gtest.h>
-#include <poll.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "child_process.h"
+#include "command_run.h"
 #include "line_reader.h"
 #include "link/posix_io.h"
-
-extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-// `penscript vm` as a child process, killed and reaped whatever happens in the test.
-struct VmProcess {
-  pid_t pid = -1;
-  int out = -1;
-  ~VmProcess() {
-    if (pid > 0) {
-      kill(pid, SIGKILL);
-      waitpid(pid, nullptr, 0);
-    }
-    if (out >= 0) close(out);
-  }
-};
 
 using e2e::read_line;
 
@@ -67,33 +46,16 @@ bool listed(const std::vector<std::string>& lines, const std::string& setting) {
   return false;
 }
 
-struct CommandRun {
-  int rc;
-  std::string output;
-};
+using e2e::CommandRun;
 
 class WriteConfig : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("penscript-write-config-" + std::to_string(::getpid()));
     fs::create_directories(dir_);
-    int pipe_fds[2];
-    ASSERT_EQ(pipe(pipe_fds), 0);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO);
-    posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
-    std::vector<std::string> args = {PENSCRIPT_BIN, "vm", "--speed", "1000", "--start", "12,15,4"};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ASSERT_EQ(posix_spawn(&vm_.pid, PENSCRIPT_BIN, &actions, nullptr, argv.data(), environ), 0);
-    posix_spawn_file_actions_destroy(&actions);
-    close(pipe_fds[1]);
-    vm_.out = pipe_fds[0];
-    std::string buf;
+    ASSERT_EQ(vm_.start({PENSCRIPT_BIN, "vm", "--speed", "1000", "--start", "12,15,4"}), "");
     // Generous: the full binary (libtorch, ASan) can take many seconds to start when loaded.
-    const std::string first = read_line(vm_.out, 90, buf);
+    const std::string first = vm_.read_line(90);
     ASSERT_EQ(first.rfind("serial: /dev/pts/", 0), 0u) << "first line: " << first;
     pty_ = first.substr(8);
   }
@@ -110,19 +72,14 @@ class WriteConfig : public ::testing::Test {
   }
 
   CommandRun write(const std::string& profile_path) {
-    const fs::path log = dir_ / "log.txt";
-    const std::string cmd = std::string(PENSCRIPT_BIN) + " write --port " + pty_ + " --profile " +
-                            profile_path + " --journal " + (dir_ / "journal.db").string() +
-                            " --engine font --margin 40 'Hi' > " + log.string() + " 2>&1";
-    const int rc = std::system(cmd.c_str());
-    std::ifstream in(log);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return {rc, s.str()};
+    return e2e::run_logged(std::string(PENSCRIPT_BIN) + " write --port " + pty_ + " --profile " +
+                               profile_path + " --journal " + (dir_ / "journal.db").string() +
+                               " --engine font --margin 40 'Hi'",
+                           dir_ / "log.txt");
   }
 
   fs::path dir_;
-  VmProcess vm_;
+  e2e::ChildProcess vm_;
   std::string pty_;
   int profiles_ = 0;
 };

@@ -1,15 +1,12 @@
 // End to end: `penscript write --vm` on a paragraph, through the real serial path (the VM on a
 // pseudo-terminal), and the VM's drawn trace compared with the intended ink stroke by stroke.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <regex>
-#include <sstream>
 
+#include "command_run.h"
 #include "ink/ink_json.h"
 #include "machine/profile.h"
 
@@ -40,13 +37,6 @@ double hausdorff(const ink::Stroke& a, const ink::Stroke& b) {
   return worst;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(WriteE2E, ParagraphOnTheVirtualMachineIsDrawnAsIntended) {
   const fs::path dir =
       fs::temp_directory_path() / ("penscript-write-e2e-" + std::to_string(::getpid()));
@@ -59,14 +49,13 @@ TEST(WriteE2E, ParagraphOnTheVirtualMachineIsDrawnAsIntended) {
   ASSERT_GT(profile.axes[1].backlash_mm, 0);
 
   // A 68 mm wide column (A5 with 40 mm margins), so the paragraph wraps onto several lines.
-  const std::string cmd =
-      std::string(PENSCRIPT_BIN) + " write --vm --vm-speed 1000 --profile " + profile_path +
-      " --margin 40 --ink " + (dir / "ink.json").string() + " --trace " +
-      (dir / "trace.json").string() + " --svg " + (dir / "page.svg").string() +
-      " 'Ink on paper, one stroke at a time.' > " + (dir / "log.txt").string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  const std::string log = slurp(dir / "log.txt");
-  ASSERT_EQ(rc, 0) << log;
+  const std::string cmd = std::string(PENSCRIPT_BIN) + " write --vm --vm-speed 1000 --profile " +
+                          profile_path + " --margin 40 --ink " + (dir / "ink.json").string() +
+                          " --trace " + (dir / "trace.json").string() + " --svg " +
+                          (dir / "page.svg").string() + " 'Ink on paper, one stroke at a time.'";
+  const e2e::CommandRun run = e2e::run_logged(cmd, dir / "log.txt");
+  const std::string& log = run.output;
+  ASSERT_EQ(run.rc, 0) << log;
 
   const ink::Ink intended = ink::load_json((dir / "ink.json").string());
   const ink::Ink drawn = ink::load_json((dir / "trace.json").string());
@@ -119,12 +108,10 @@ TEST(WriteE2E, AMotorSkippingStepsIsReportedByTheHomeCheck) {
   fs::create_directories(dir);
   const std::string cmd = std::string(PENSCRIPT_BIN) + " write --vm --vm-speed 1000 --journal " +
                           (dir / "journal.db").string() +
-                          " --vm-faults skip=0.001,seed=1 --margin 40 'minimum' > " +
-                          (dir / "log.txt").string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  const std::string log = slurp(dir / "log.txt");
-  ASSERT_TRUE(WIFEXITED(rc)) << log;
-  EXPECT_EQ(WEXITSTATUS(rc), 4) << log;
+                          " --vm-faults skip=0.001,seed=1 --margin 40 'minimum'";
+  const e2e::CommandRun run = e2e::run_logged(cmd, dir / "log.txt");
+  const std::string& log = run.output;
+  EXPECT_EQ(run.rc, 4) << log;
   EXPECT_TRUE(std::regex_search(log, std::regex(R"(home check: .*[XYZ] lost \d+ steps)"))) << log;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(
