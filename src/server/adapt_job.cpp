@@ -77,15 +77,23 @@ std::string busy_message(const std::string& running) {
   return "the style '" + running + "' is being post-trained; wait for it or cancel it first";
 }
 
-// The base network's alphabet, or why there is none to post-train.
-synth::rnn::ModelInfo base_network_info(const std::string& path) {
+// What a writer's lines are checked against: the base network's alphabet, and the point density
+// of its training lines (a network trained in time reads a line resampled in time, and the limits
+// on points per character apply to that).
+struct BaseNetwork {
+  synth::rnn::ModelInfo info;
+  synth::rnn::Resampling resampling;
+};
+
+// The base network, or why there is none to post-train.
+BaseNetwork base_network(const std::string& path) {
   if (!fs::exists(path))
     throw ApiError(400, "the handwriting network " + path +
                             " is missing, so there is nothing to post-train; train one with "
                             "`penscript train` (docs/training.md)");
   try {
     const synth::rnn::ModelFile base = synth::rnn::load_model_file(path);
-    return synth::rnn::info_from_json(base.header, path);
+    return {synth::rnn::info_from_json(base.header, path), synth::rnn::model_resampling(base)};
   } catch (const synth::rnn::ModelError& e) {
     throw ApiError(400, e.what());
   }
@@ -201,7 +209,7 @@ json AdaptJob::start(const std::string& style, const json& request) {
                             " lines (one is held out to check that the training helps); it has " +
                             std::to_string(records.size()) +
                             ". Write a few more: 10 to 20 lines adapt best.");
-  const synth::rnn::ModelInfo info = base_network_info(synth::rnn::default_model_path());
+  const BaseNetwork base = base_network(synth::rnn::default_model_path());
   try {
     synth::rnn::torch_helper_path();
   } catch (const std::runtime_error& e) {
@@ -214,7 +222,7 @@ json AdaptJob::start(const std::string& style, const json& request) {
     try {
       s.ink = ink::from_json(r.ink_json);
       s.text = r.text.empty() ? s.ink.text : r.text;
-      synth::rnn::check_sample(s, info);
+      synth::rnn::check_sample(s, base.info, base.resampling, s.label);
     } catch (const std::exception& e) {  // SampleError names the line; FormatError does not
       const std::string what = e.what();
       throw ApiError(422, what.find(s.label) == std::string::npos ? s.label + ": " + what : what);

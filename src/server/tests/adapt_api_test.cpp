@@ -33,8 +33,9 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 // Strokes as the browser sends them ([x, y, t] in mm, y down): one loop per character, 2.5 mm
-// wide, an ascender to 6 mm, 12 points per character, a pen lift at each space.
-json strokes_for(const std::string& text) {
+// wide, an ascender to 6 mm, 12 points per character `dt_s` seconds apart, a pen lift at each
+// space.
+json strokes_for(const std::string& text, double dt_s = 0.01) {
   json strokes = json::array(), stroke = json::array();
   double x = 0, t = 0;
   for (char c : text) {
@@ -47,7 +48,7 @@ json strokes_for(const std::string& text) {
     for (int i = 0; i < 12; ++i) {
       const double a = i / 12.0;
       stroke.push_back({x + a * 2.5, i == 6 ? -6.0 : -1.25 - 1.25 * std::cos(2 * M_PI * a), t});
-      t += 0.01;
+      t += dt_s;
     }
     x += 2.5;
   }
@@ -56,8 +57,9 @@ json strokes_for(const std::string& text) {
 }
 
 // A random network that knows " abc", as in src/synth/rnn/tests/adapt_test.cpp, with a
-// fast-moving attention so that it finishes its lines when it writes.
-void write_tiny_model(const std::string& path) {
+// fast-moving attention so that it finishes its lines when it writes; with `points_per_second`,
+// one trained on lines sampled in time at that rate.
+void write_tiny_model(const std::string& path, double points_per_second = 0) {
   synth::rnn::ModelInfo info;
   info.sizes = {12, 2, 2, 3};
   info.alphabet = " abc";
@@ -65,6 +67,7 @@ void write_tiny_model(const std::string& path) {
   info.norm.std = {0.4f, 0.4f};
   synth::rnn::ModelFile file = synth::rnn::initial_model(info, 3);
   for (int j = 0; j < 2; ++j) file.tensors.at("p/win_b").data[size_t(4 + j)] = -1.0f;
+  if (points_per_second > 0) file.header["points_per_second"] = points_per_second;
   synth::rnn::save_model_file(file, path);
 }
 
@@ -159,7 +162,7 @@ class AdaptApiTest : public ::testing::Test {
     fs::create_directories(data_ / "models");
     for (const char* shipped : {"profiles", "data", "web"})
       fs::create_directory_symlink(fs::path(PENSCRIPT_SOURCE_DIR) / shipped, data_ / shipped);
-    write_tiny_model((data_ / "models" / "handwriting.psrnn").string());
+    write_tiny_model(model_file().string());
     setenv("PENSCRIPT_DATA", data_.c_str(), 1);
     server::ServerOptions o;
     o.port = 0;
@@ -199,6 +202,7 @@ class AdaptApiTest : public ::testing::Test {
       post("/api/samples", {{"style", style}, {"text", text}, {"strokes", strokes_for(text)}});
     return get("/api/samples?style=" + style);
   }
+  static fs::path model_file() { return data_ / "models" / "handwriting.psrnn"; }
   static fs::path style_file(const std::string& style) {
     return data_ / "models" / "styles" / (style + ".psstyle");
   }
@@ -384,6 +388,23 @@ TEST_F(AdaptApiTest, RefusesWhatItCannotAdaptAndTouchesNothing) {
   EXPECT_FALSE(fs::exists(style_file("odd")));
   EXPECT_EQ(get("/api/samples?style=solo"), one);
   EXPECT_EQ(get("/api/samples?style=odd"), odd);
+}
+
+// A network trained in time reads a line resampled in time: a line written slowly (half a second
+// between points, 6 s a character) is far too much ink for it at 40 points per second, though
+// resampled in space, as a network trained in space reads it, it is an ordinary line. It is
+// refused at once, naming the line, before any training starts.
+TEST_F(AdaptApiTest, LinesAreCheckedAtTheBaseNetworksPointDensity) {
+  for (const char* text : {"abc cab", "bca ab"})
+    post("/api/samples", {{"style", "slow"}, {"text", text}, {"strokes", strokes_for(text, 0.5)}});
+  write_tiny_model(model_file().string(), 40);
+  const json refused = adapt("slow", kQuick, 422);
+  write_tiny_model(model_file().string());  // the other tests' network again
+  const std::string error = refused["error"].get<std::string>();
+  EXPECT_NE(error.find("too much ink"), std::string::npos) << error;
+  EXPECT_NE(error.find("\"abc cab\""), std::string::npos) << error;
+  EXPECT_EQ(get("/api/styles/slow/adapt")["state"], "idle");
+  EXPECT_FALSE(fs::exists(style_file("slow")));
 }
 
 }  // namespace

@@ -69,10 +69,6 @@ void check_sample(const StyleSample& sample, const ModelInfo& info, const Resamp
          std::to_string(written_chars(sample.text)) + " characters): one line, and the right text");
 }
 
-void check_sample(const StyleSample& sample, const ModelInfo& info) {
-  check_sample(sample, info, Resampling{}, sample.label.empty() ? "sample 1" : sample.label);
-}
-
 Line sample_line(const StyleSample& sample, const Resampling& resampling) {
   const NetworkPoints np = sample_points(sample, resampling);
   PrepareOptions prep;

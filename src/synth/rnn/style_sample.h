@@ -31,10 +31,9 @@ struct SampleError : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-// Checks one sample against the network's alphabet; throws SampleError.
-void check_sample(const StyleSample& sample, const ModelInfo& info);
-// The same for a network whose training lines were sampled as `resampling` says, the message
-// starting with `name`.
+// Checks one sample against the network's alphabet, and its number of points for its text as
+// the network reads it, resampled as its training lines were (model_resampling()); throws
+// SampleError, the message starting with `name`.
 void check_sample(const StyleSample& sample, const ModelInfo& info, const Resampling& resampling,
                   const std::string& name);
 
