@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <string>
+#include <vector>
+
 #include "synth/rnn/tests/synthetic.h"
 
 namespace synth::rnn {
@@ -18,6 +22,18 @@ TrainOptions tiny_options(const std::string& dir) {
   o.validate_every = 0;
   o.checkpoint_minutes = 1e9;  // checkpoints only where the test asks (and at the end)
   return o;
+}
+
+// The training log's lines: its header, then a row a step.
+std::vector<std::string> log_lines(const TrainOptions& o) {
+  std::ifstream in(o.model_path + ".log.csv");
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+
+bool is_log_header(const std::string& line) {
+  return line.rfind("step,epoch,", 0) == 0;
 }
 
 TEST(Trainer, TinyModelOverfitsOneBatch) {
@@ -53,6 +69,11 @@ TEST(Trainer, ResumeAfterStopMatchesUninterruptedRun) {
   second.resume = true;
   const TrainResult r = train(second, lines, {});
   EXPECT_EQ(r.steps, 6);
+  // The resumed run's log goes on from the checkpoint: one header, a row for each of the 6 steps.
+  const std::vector<std::string> log = log_lines(second);
+  ASSERT_EQ(log.size(), 7u);
+  EXPECT_TRUE(is_log_header(log[0])) << log[0];
+  for (size_t i = 1; i < log.size(); ++i) EXPECT_FALSE(is_log_header(log[i])) << log[i];
 
   const ModelFile a = load_model_file(straight.model_path);
   const ModelFile b = load_model_file(second.model_path);
@@ -82,6 +103,10 @@ TEST(Trainer, WarmStartBeginsFromTheGivenNetwork) {
   warm.points_per_second = 40;
   const TrainResult r = train(warm, lines, {});
   EXPECT_EQ(r.steps, 1);
+  const std::vector<std::string> log = log_lines(warm);  // a new log: its header and one step
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_TRUE(is_log_header(log[0])) << log[0];
+  EXPECT_EQ(log[1].rfind("1,", 0), 0u) << log[1];
   const ModelFile same = load_model_file(warm.model_path);
   for (const auto& [name, tensor] : from.tensors)
     EXPECT_EQ(tensor.data, same.tensors.at(name).data) << name;
