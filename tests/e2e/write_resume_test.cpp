@@ -11,10 +11,10 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <regex>
 #include <thread>
 
+#include "command_run.h"
 #include "ink/deviation.h"
 #include "ink/ink_json.h"
 #include "journal/journal.h"
@@ -23,17 +23,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int rc;
-  std::string output;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using e2e::CommandRun;
+using e2e::slurp;
 
 const std::string kText = "Ink on paper, one stroke at a time.";
 
@@ -55,20 +46,31 @@ class WriteResume : public ::testing::Test {
            journal_ + " ";
   }
   CommandRun write(const std::string& args, const std::string& log_name) const {
-    const fs::path log = dir_ / log_name;
-    const std::string cmd = std::string(PENSCRIPT_BIN) + " write" + common() + args + " > " +
-                            log.string() + " 2>&1 < /dev/null";
-    return run(cmd, log);
+    return e2e::run_logged(std::string(PENSCRIPT_BIN) + " write" + common() + args + " < /dev/null",
+                           dir_ / log_name);
   }
-  static CommandRun run(const std::string& cmd, const fs::path& log) {
-    const int rc = std::system(cmd.c_str());
-    return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(log)};
+  // `penscript write --resume` of job 1, which stopped with `first` moves done: it says so,
+  // continues at the next move and finishes the job, its trace in `trace`.
+  void resume_to_the_end(size_t first, const fs::path& trace) const {
+    const CommandRun resumed =
+        write("--vm-speed 1000 --resume --vm --trace " + trace.string(), "resumed.txt");
+    ASSERT_EQ(resumed.rc, 0) << resumed.output;
+    EXPECT_NE(resumed.output.find("resuming job 1 (interrupted"), std::string::npos)
+        << resumed.output;
+    EXPECT_NE(resumed.output.find("continuing at move " + std::to_string(first + 1)),
+              std::string::npos)
+        << resumed.output;
+    journal::Journal j(journal_);
+    EXPECT_EQ(j.job(1)->state, journal::kDone);
   }
   // The page as laid out by `engine`; the tests without an engine parameter use the font engine,
   // which lays out the line fastest.
+  std::string layout_args(const std::string& engine = "font") const {
+    return " --engine " + engine + " --margin 40 '" + kText + "'";
+  }
+  // Written on the virtual machine, the intended ink saved.
   std::string page_args(const std::string& engine = "font") const {
-    return " --vm --engine " + engine + " --margin 40 --ink " + (dir_ / "ink.json").string() +
-           " '" + kText + "'";
+    return " --vm --ink " + (dir_ / "ink.json").string() + layout_args(engine);
   }
   fs::path dir_;
   std::string journal_;
@@ -211,16 +213,8 @@ TEST_F(WriteResume, AfterTheHostIsKilledMidJobTheResumeDrawsTheRest) {
     from_stroke = resume_start(j.page_job(1, 0), first).stroke;
     ASSERT_GE(from_stroke, 0);
   }
-  const CommandRun resumed = write(
-      "--resume --vm --vm-speed 1000 --trace " + (dir_ / "trace2.json").string(), "resume.txt");
-  ASSERT_EQ(resumed.rc, 0) << resumed.output;
-  EXPECT_NE(resumed.output.find("resuming job 1 (interrupted"), std::string::npos)
-      << resumed.output;
-  EXPECT_NE(resumed.output.find("continuing at move " + std::to_string(first + 1)),
-            std::string::npos)
-      << resumed.output;
+  ASSERT_NO_FATAL_FAILURE(resume_to_the_end(first, dir_ / "trace2.json"));
   journal::Journal j(journal_);
-  EXPECT_EQ(j.job(1)->state, journal::kDone);
   EXPECT_EQ(j.job(1)->resumes, 1);
 
   const ink::Ink intended = ink::load_json((dir_ / "ink.json").string());
@@ -254,17 +248,23 @@ TEST_F(WriteResume, AProfileChangeSinceTheJobIsRefused) {
   EXPECT_EQ(j.job(1)->state, journal::kDiscarded);
 }
 
-// A reset after the last move, while the closing home check runs (the font page's moves end at
-// about 355 s of simulated time, its home check at about 430 s): the page is on paper, so the job
-// is journaled done and there is nothing to resume, though the write still ends with the reset's
-// exit code (the check was not made).
+// A reset after the last move, while the closing home check runs (as its HOME ends, before the
+// firmware reports it): the page is on paper, so the job is journaled done and there is nothing to
+// resume, though the write still ends with the reset's exit code (the check was not made).
 //
-// At 200x real time, not 1000x: the fault is placed in machine time, and a host that falls behind
-// on a busy computer stretches the job's machine time (at 1000x each millisecond late is a second
-// on the machine, which once moved the end of the page past 395 s).
+// Placed by move number (docs/vm.md): the HOME before the job is motion 1, the job's moves 2 to
+// N + 1, the check's HOME N + 2, wherever a late host puts them in machine time.
 TEST_F(WriteResume, AResetDuringTheClosingHomeCheckLeavesTheJobDone) {
+  const CommandRun plan =
+      e2e::run_logged(std::string(PENSCRIPT_BIN) + " write --dry-run --profile " +
+                          PENSCRIPT_SOURCE_DIR + "/profiles/default.json" + layout_args(),
+                      dir_ / "plan.txt");
+  ASSERT_EQ(plan.rc, 0) << plan.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(plan.output, m, std::regex(R"((\d+) moves, )"))) << plan.output;
+  const long moves = std::stol(m[1]);
   const CommandRun run =
-      write("--vm-speed 200 --vm-faults reset-at=395" + page_args(), "write.txt");
+      write("--vm-faults reset-after-move=" + std::to_string(moves + 2) + page_args(), "write.txt");
   EXPECT_EQ(run.rc, 3) << run.output;
   EXPECT_NE(run.output.find("every move was done: the page is complete"), std::string::npos)
       << run.output;
@@ -332,23 +332,27 @@ void check_run(const ink::Ink& intended, const std::vector<ink::Stroke>& pieces,
 // points (about 100 s per test in the Debug+ASan build).
 struct EngineFault {
   const char* engine;
-  const char* fault;
+  const char* fault;  // "reset" or "close"
+  size_t after_move;
+  std::string spec() const {
+    return std::string(fault) + "-after-move=" + std::to_string(after_move);
+  }
 };
 
 void PrintTo(const EngineFault& p, std::ostream* os) {
-  *os << "--engine " << p.engine << " --vm-faults " << p.fault;
+  *os << "--engine " << p.engine << " --vm-faults " << p.spec();
 }
 
 class WriteResumeFault : public WriteResume, public ::testing::WithParamInterface<EngineFault> {};
 
 TEST_P(WriteResumeFault, StopsThenResumesToTheIntendedDrawing) {
-  const std::string engine = GetParam().engine, fault = GetParam().fault;
-  // 200x real time, so that a host late on a busy computer does not stretch machine time past
-  // where the faults were placed (see AResetDuringTheClosingHomeCheckLeavesTheJobDone).
-  const std::string speed = " --vm-speed 200 ";
-  const CommandRun faulty = write(speed + "--vm-faults " + fault + " --trace " +
-                                      (dir_ / "part1.json").string() + page_args(engine),
-                                  "faulty.txt");
+  const std::string engine = GetParam().engine, fault = GetParam().spec();
+  // The fault is placed by move number, so a host late on a busy computer does not move it; at
+  // the default speed (50x) a late host also leaves few DONEs unread when the machine goes away
+  // (at 1000x the firmware ran a whole stroke ahead of the journal, and the resume redrew it).
+  const CommandRun faulty = write(
+      "--vm-faults " + fault + " --trace " + (dir_ / "part1.json").string() + page_args(engine),
+      "faulty.txt");
   EXPECT_EQ(faulty.rc, 3) << faulty.output;
   EXPECT_NE(faulty.output.find("stopped after move"), std::string::npos) << faulty.output;
   EXPECT_NE(faulty.output.find("penscript write --resume 1"), std::string::npos) << faulty.output;
@@ -360,28 +364,26 @@ TEST_P(WriteResumeFault, StopsThenResumesToTheIntendedDrawing) {
     ASSERT_TRUE(e.has_value());
     EXPECT_EQ(e->state, journal::kInterrupted) << e->message;
     first = e->pages[0].done;
+    // Motion N is the job's move N - 1 (HOME first), cut off before its DONE: N - 2 moves done
+    // at the most, and the journal behind that by no more than the DONEs the host had not read
+    // when the machine went away, never more than a queue's worth.
+    const size_t cut = GetParam().after_move - 2;
+    EXPECT_LE(first, cut) << faulty.output;
+    EXPECT_GE(first + 32, cut) << faulty.output;
     ASSERT_GT(first, 0u) << "the fault came before the first move was done: " << faulty.output;
     ASSERT_LT(first, e->pages[0].total) << "the fault came after the last move: " << faulty.output;
     start = resume_start(j.page_job(1, 0), first);
     ASSERT_GE(start.stroke, 0);
   }
   const size_t resume_stroke = static_cast<size_t>(start.stroke);
-  const CommandRun resumed =
-      write(speed + "--resume --vm --trace " + (dir_ / "part2.json").string(), "resumed.txt");
-  ASSERT_EQ(resumed.rc, 0) << resumed.output;
-  EXPECT_NE(resumed.output.find("resuming job 1 (interrupted"), std::string::npos)
-      << resumed.output;
-  EXPECT_NE(resumed.output.find("continuing at move " + std::to_string(first + 1)),
-            std::string::npos)
-      << resumed.output;
+  ASSERT_NO_FATAL_FAILURE(resume_to_the_end(first, dir_ / "part2.json"));
   journal::Journal j(journal_);
-  EXPECT_EQ(j.job(1)->state, journal::kDone);
 
   const ink::Ink intended = ink::load_json((dir_ / "ink.json").string());
   const std::vector<ink::Stroke> part1 = ink::load_json((dir_ / "part1.json").string()).strokes;
   const std::vector<ink::Stroke> part2 = ink::load_json((dir_ / "part2.json").string()).strokes;
   const size_t n1 = part1.size(), total = intended.strokes.size();
-  ASSERT_FALSE(part2.empty()) << resumed.output;
+  ASSERT_FALSE(part2.empty()) << slurp(dir_ / "resumed.txt");
   // The resume's first ink starts where the journal's first move not completed does.
   EXPECT_LE(std::hypot(part2[0][0].x - start.x_mm, part2[0][0].y - start.y_mm), tolerance())
       << "the resume began drawing at (" << part2[0][0].x << ", " << part2[0][0].y
@@ -425,14 +427,12 @@ TEST_P(WriteResumeFault, StopsThenResumesToTheIntendedDrawing) {
             << ", doubled " << c.doubled << "\n";
 }
 
-// Both engines' jobs start moving after about 125 s of homing, and their moves end at about 355 s
-// (font) and 320 s (rnn): a fault at 200 or 260 s comes while they are writing. Where in the job
-// it lands varies by a few moves from run to run (the VM runs against the wall clock); the check
-// above holds wherever it lands.
+// The font page has about 750 moves and the rnn page about 550: motions 250 and 400 come while
+// either is writing, in a stroke or between two.
 INSTANTIATE_TEST_SUITE_P(
     Faults, WriteResumeFault,
-    ::testing::Values(EngineFault{"font", "reset-at=200"}, EngineFault{"font", "close-at=260"},
-                      EngineFault{"rnn", "reset-at=200"}, EngineFault{"rnn", "close-at=260"}),
+    ::testing::Values(EngineFault{"font", "reset", 250}, EngineFault{"font", "close", 400},
+                      EngineFault{"rnn", "reset", 250}, EngineFault{"rnn", "close", 400}),
     [](const ::testing::TestParamInfo<EngineFault>& param) {
       return std::string(param.param.engine) + "_" + std::string(param.param.fault).substr(0, 5);
     });
