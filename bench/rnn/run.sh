@@ -11,12 +11,8 @@
 # CPU columns: wall time mostly measures the other processes.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+source bench/lib.sh
 BUILD=${BUILD:-build/bench-rnn}
-LAUNCHER=()
-if command -v ccache >/dev/null; then
-  LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-fi
-
 baseline="" runs=3 args=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -30,17 +26,11 @@ while [ $# -gt 0 ]; do
   esac
 done
 
-# build_bench SOURCE_DIR BUILD_DIR: a release build of rnn_bench only.
-build_bench() {
-  cmake -S "$1" -B "$2" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPENSCRIPT_FIRMWARE=OFF \
-    -DBUILD_TESTING=OFF "${LAUNCHER[@]}" >/dev/null
-  nice -n 15 cmake --build "$2" --target rnn_bench -j2
-}
 run_bench() {
-  OMP_WAIT_POLICY=PASSIVE OMP_THREAD_LIMIT=1 nice -n 15 "$@"
+  OMP_THREAD_LIMIT=1 bench_run "$@"
 }
 
-build_bench . "$BUILD"
+bench_build "$BUILD" rnn_bench
 if [ -z "$baseline" ]; then
   run_bench "$BUILD/bench/rnn/rnn_bench" "${args[@]}"
   exit
@@ -53,7 +43,7 @@ if [ -e "$src" ]; then
 else
   git worktree add --detach "$src" "$sha"
 fi
-build_bench "$src" "$BUILD-baseline/build"
+(out=$(pwd)/$BUILD-baseline/build && cd "$src" && bench_build "$out" rnn_bench)
 base_args=(--no-ocr --runaway-lines 1 --biases 1)  # an rnn_bench without --speed-only
 usage=$("$BUILD-baseline/build/bench/rnn/rnn_bench" --help 2>&1 || true)
 if [[ $usage == *--speed-only* ]]; then
