@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "command.h"
+#include "engine_options.h"
 #include "ink/ink_svg.h"
 #include "machine/profile.h"
 #include "machine/transform.h"
@@ -22,9 +23,7 @@ namespace {
 
 struct MergeArgs {
   std::string template_file, data_file, format = "card-a6", return_file, profile_file;
-  std::string engine = synth::default_engine_name(), style;
-  uint64_t seed = 1;
-  double size = 2.5, bias = 0.75, temperature = 1.0;
+  app::EngineArgs engine;  // --seed is the base seed: each letter's is derived from it and its row
   std::string svg_dir, json_file;
 };
 
@@ -85,15 +84,11 @@ int run_merge(const MergeArgs& a) {
       back = merge::parse_template(read_file(a.return_file, "return address"), a.return_file);
     }
     const merge::CsvTable data = merge::read_csv_file(a.data_file);
-    std::unique_ptr<synth::Engine> engine = synth::make_engine(a.engine);
+    std::unique_ptr<synth::Engine> engine = synth::make_engine(app::engine_name(a.engine));
     merge::MergeOptions mo;
     mo.format = a.format;
     mo.engine = engine->name();
-    mo.options.seed = a.seed;
-    mo.options.style = a.style;
-    mo.options.x_height_mm = a.size;
-    mo.options.bias = a.bias;
-    mo.options.temperature = a.temperature;
+    mo.options = app::engine_options(a.engine);
     const std::vector<merge::Document> docs =
         merge::make_documents(data, body, back ? &*back : nullptr, mo, *engine);
 
@@ -122,9 +117,9 @@ int run_merge(const MergeArgs& a) {
       write_file(a.json_file, merge::documents_to_json(docs).dump(2) + "\n");
     std::fprintf(stderr, "%zu letters on %s (engine %s, base seed %llu)%s%s%s%s\n", docs.size(),
                  letters.front().format.description.c_str(), engine->name().c_str(),
-                 static_cast<unsigned long long>(a.seed), a.svg_dir.empty() ? "" : ", previews in ",
-                 a.svg_dir.c_str(), a.json_file.empty() ? "" : ", documents in ",
-                 a.json_file.c_str());
+                 static_cast<unsigned long long>(mo.options.seed),
+                 a.svg_dir.empty() ? "" : ", previews in ", a.svg_dir.c_str(),
+                 a.json_file.empty() ? "" : ", documents in ", a.json_file.c_str());
     return 0;
   } catch (const merge::MergeError& e) {
     return report(e.problems, e.total);
@@ -145,14 +140,7 @@ app::CommandRegistration reg{
                       "envelope-us10, a5, a4, letter (card-a6)");
        sub.add_option("--return-address", a->return_file,
                       "envelopes: the sender's address, top-left (a template too)");
-       sub.add_option("--seed", a->seed,
-                      "the base seed; each letter's is derived from it and its row");
-       sub.add_option("--engine", a->engine, "handwriting engine (font, rnn)");
-       sub.add_option("--style", a->style, "the engine's style (as for penscript write)");
-       sub.add_option("--size", a->size, "x-height in mm (2.5)")->check(CLI::Range(0.5, 20.0));
-       sub.add_option("--bias", a->bias, "neatness: 0 wild, higher neater (0.75)");
-       sub.add_option("--temperature", a->temperature, "rnn: sampling noise after the bias (1.0)")
-           ->check(CLI::Range(0.0, 3.0));
+       app::add_engine_options(sub, a->engine);
        sub.add_option("--profile", a->profile_file, "machine profile JSON (the bed it must fit)");
        sub.add_option("--svg", a->svg_dir, "write a preview of each letter into DIR (row-N.svg)");
        sub.add_option("--json", a->json_file, "write the documents for the queue to FILE");

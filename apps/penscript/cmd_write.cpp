@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "command.h"
+#include "engine_options.h"
 #include "journal/journal.h"
 #include "journal/resume_check.h"
 #include "link/serial_port.h"
@@ -27,11 +28,8 @@ struct WriteArgs {
   int baud = 115200;
   bool vm = false;
   double vm_speed = 50;
-  std::string vm_faults;  // faults the VM injects, as `penscript vm --faults` (src/vm/faults.h)
-  std::string engine = synth::default_engine_name();
-  std::string style;
-  uint64_t seed = 1;
-  double bias = 0.75, temperature = 1.0, size = 2.5;
+  std::string vm_faults;   // faults the VM injects, as `penscript vm --faults` (src/vm/faults.h)
+  app::EngineArgs engine;  // --engine, --seed, --style, --writer, --bias, --temperature, --x-height
   std::string page = "A5", align = "left";
   double margin = 12, line_spacing = 0;
   size_t chars_per_line = 0;
@@ -135,9 +133,9 @@ int run_write(const WriteArgs& a) {
   }
   app::WriteVm::check_faults(a.vm_faults);  // a bad spelling is an error before anything is drawn
 
-  std::unique_ptr<synth::Engine> engine = synth::make_engine(a.engine);
+  std::unique_ptr<synth::Engine> engine = synth::make_engine(app::engine_name(a.engine));
   pipeline::Document doc{input, engine->name(), {}, {}};
-  doc.synth = {a.size, a.bias, a.temperature, a.seed, a.style};
+  doc.synth = app::engine_options(a.engine);
   doc.page = {a.page, a.margin, a.line_spacing, a.align, a.chars_per_line, a.shaping};
   const pipeline::TextPages text =
       pipeline::write_text_pages(input, *engine, doc.synth, doc.page, profile);
@@ -233,17 +231,7 @@ const app::CommandRegistration kWrite{app::Command{
                    "resolution, no reordering of the strokes within a line");
       sub.add_flag("!--no-home-check", a->home_check,
                    "do not home after the last page to check for lost steps");
-      sub.add_option("--engine", a->engine, "handwriting engine")->capture_default_str();
-      sub.add_option("--style", a->style, "engine style (a font, writer=N, a style file)");
-      sub.add_option("--seed", a->seed, "same seed, same handwriting")->capture_default_str();
-      sub.add_option("--bias", a->bias, "neatness: 0 wild, larger neater")->capture_default_str();
-      sub.add_option("--temperature", a->temperature,
-                     "rnn: sampling noise after the bias, 0 = the means")
-          ->capture_default_str()
-          ->check(CLI::Range(0.0, 3.0));
-      sub.add_option("--size", a->size, "x-height in mm")
-          ->capture_default_str()
-          ->check(CLI::Range(0.5, 50.0));
+      app::add_engine_options(sub, a->engine);
       sub.add_option("--page", a->page, "A5, A4, Letter or machine (its whole area)")
           ->capture_default_str();
       sub.add_option("--margin", a->margin, "margin on every side, mm")

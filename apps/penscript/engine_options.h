@@ -1,5 +1,6 @@
 // The handwriting engine's options, declared once for every command that writes: --engine, --seed,
-// --style, --writer, --bias, --temperature and --x-height, with the same names, help and checks everywhere.
+// --style, --writer, --bias, --temperature and --x-height, with the same names, help and checks
+// everywhere.
 // --size, the old name of --x-height, still works but is not listed, so existing scripts run on.
 #pragma once
 #include <CLI/CLI.hpp>

@@ -9,6 +9,12 @@ target_include_directories(penscript_fleet PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(penscript_fleet PUBLIC nlohmann_json::nlohmann_json
                                       PRIVATE SQLite::SQLite3 PkgConfig::PQXX penscript_warnings)
 
+# The worker: a machine's loop over the queue, writing each job through the job pipeline.
+add_library(penscript_fleet_worker document_pages.cpp worker.cpp)
+target_include_directories(penscript_fleet_worker PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(penscript_fleet_worker PUBLIC penscript_fleet penscript_pipeline penscript_merge
+                                             PRIVATE penscript_warnings)
+
 if(BUILD_TESTING)
   # PostgreSQL's server programs, for a throwaway server per test run: Debian's, never another
   # pg_ctl found first on the PATH.

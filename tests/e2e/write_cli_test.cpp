@@ -56,7 +56,7 @@ TEST_F(WriteCli, RefusesWhatCannotBeWrittenWithAClearMessage) {
 
   // Wider than the paper's machine (160 mm of X): refused before anything is sent, point named.
   CommandRun wide = penscript(
-      "--dry-run --page A4 --margin 5 --size 4 "
+      "--dry-run --page A4 --margin 5 --x-height 4 "
       "'a line of text long enough to run off the side of the machine'",
       dir_);
   EXPECT_NE(wide.rc, 0);

@@ -1,0 +1,203 @@
+#include "fleet/worker.h"
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <thread>
+#include <vector>
+
+#include "fleet/document_pages.h"
+#include "pipeline/page_job.h"
+#include "pipeline/resume_jobs.h"
+#include "pipeline/run.h"
+
+namespace fleet {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Reports a job's progress to the queue at most every heartbeat, and turns a cancel, a stop asked
+// for and a queue that cannot be reached into a stop between moves (the pen lifted).
+class QueueReporter : public pipeline::RunObserver {
+ public:
+  QueueReporter(Queue& queue, const Job& job, const WorkerOptions& options, std::string resume,
+                size_t done_before, size_t total)
+      : queue_(queue),
+        job_(job),
+        options_(options),
+        resume_(std::move(resume)),
+        base_(done_before),
+        total_(total) {}
+
+  std::atomic<bool> halt{false};
+  bool cancelled = false;
+  std::string queue_lost;  // why, when the queue could not be reached
+
+  std::string before_page(const pipeline::PageJob& page) override {
+    if (!options_.stop_for_sheets) return {};
+    return "page " + std::to_string(page.page + 1) +
+           " needs a fresh sheet: put it in, then `penscript queue confirm " +
+           std::to_string(job_.id) + "`";
+  }
+  void progress(const pipeline::PageProgress& p) override {
+    if (options_.stop && options_.stop->load()) halt = true;
+    report(base_ + p.done - p.page.first, false);
+  }
+  void page_finished(const pipeline::PageEnd& end) override {
+    base_ += end.done - end.page.first;
+    report(base_, true);
+  }
+
+ private:
+  void report(size_t done, bool now) {
+    const Clock::time_point t = Clock::now();
+    if (!now && t - last_ < std::chrono::duration<double>(options_.heartbeat_s)) return;
+    last_ = t;
+    try {
+      if (!queue_.progress(job_.id, options_.machine, static_cast<int64_t>(done),
+                           static_cast<int64_t>(total_), resume_)) {
+        cancelled = true;
+        halt = true;
+      }
+      if (queue_.heartbeat(options_.machine) == MachineState::paused) halt = true;
+    } catch (const QueueError& e) {
+      queue_lost = e.what();
+      halt = true;
+    }
+  }
+
+  Queue& queue_;
+  const Job& job_;
+  const WorkerOptions& options_;
+  const std::string resume_;
+  size_t base_;
+  const size_t total_;
+  Clock::time_point last_{};
+};
+
+size_t moves_left(const std::vector<pipeline::PageJob>& pages) {
+  size_t n = 0;
+  for (const pipeline::PageJob& p : pages) n += p.job.moves.size() - p.first;
+  return n;
+}
+
+bool stopped(const WorkerOptions& o) {
+  return o.stop && o.stop->load();
+}
+
+void idle(const WorkerOptions& o) {
+  const Clock::time_point until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                     std::chrono::duration<double>(o.poll_s));
+  while (!stopped(o) && Clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+struct Planned {
+  std::vector<pipeline::PageJob> pages;
+  int64_t journal_job = 0;
+  size_t done_before = 0;
+};
+
+// A confirmed job continues from its journal; any other is written from its document.
+Planned plan(const Job& job, const machine::Profile& profile, journal::Journal& journal) {
+  Planned out;
+  if (const int64_t id = journal_job_of(job.resume_point)) {
+    const journal::JobEntry entry = pipeline::job_to_resume(journal, std::to_string(id), profile);
+    pipeline::ResumedPages r = pipeline::resume_pages(journal, entry);
+    journal.set_state(entry.id, journal::kRunning);
+    out.pages = std::move(r.pages);
+    out.journal_job = entry.id;
+    out.done_before = r.done_already;
+    return out;
+  }
+  DocumentPages doc = document_pages(job.document, job.seed, profile);
+  out.pages = pipeline::plan_jobs(std::move(doc.pages), profile);
+  const std::string source = pipeline::journal_source("penscript worker", doc.source, doc.size,
+                                                      out.pages, out.pages.size());
+  out.journal_job = pipeline::begin_journal(journal, source, profile, out.pages);
+  return out;
+}
+
+}  // namespace
+
+std::string resume_point_json(const std::string& journal_path, int64_t journal_job) {
+  return nlohmann::json{{"journal", journal_path}, {"job", journal_job}}.dump();
+}
+
+int64_t journal_job_of(const std::string& resume_point) {
+  if (resume_point.empty()) return 0;
+  const nlohmann::json j = nlohmann::json::parse(resume_point, nullptr, false);
+  if (!j.is_object() || !j.contains("job") || !j["job"].is_number_integer()) return 0;
+  return j["job"].get<int64_t>();
+}
+
+WorkerSummary run_worker(Queue& queue, link::Streamer& streamer, const machine::Profile& profile,
+                         journal::Journal& journal, const WorkerOptions& options,
+                         const WorkerLog& log) {
+  WorkerSummary summary;
+  while (!stopped(options)) {
+    const std::optional<Job> job = queue.claim(options.machine);
+    if (!job) {
+      if (options.until_empty) break;
+      idle(options);
+      continue;
+    }
+    const std::string name = "job " + std::to_string(job->id) + " (" + job->title + ")";
+    Planned planned;
+    try {
+      planned = plan(*job, profile, journal);
+    } catch (const std::exception& e) {  // a document it cannot write: nothing moved
+      queue.start(job->id, options.machine);
+      queue.fail(job->id, options.machine, e.what());
+      log(name + ": failed: " + e.what());
+      ++summary.failed;
+      continue;
+    }
+    const size_t total = planned.done_before + moves_left(planned.pages);
+    const std::string resume = resume_point_json(journal.path(), planned.journal_job);
+    queue.start(job->id, options.machine);
+    queue.progress(job->id, options.machine, static_cast<int64_t>(planned.done_before),
+                   static_cast<int64_t>(total), resume);
+    log(name + ": writing " + std::to_string(planned.pages.size()) + " page(s), " +
+        std::to_string(total) + " moves (journal job " + std::to_string(planned.journal_job) + ")" +
+        (planned.done_before ? ", continuing from move " + std::to_string(planned.done_before + 1)
+                             : ""));
+
+    QueueReporter reporter(queue, *job, options, resume, planned.done_before, total);
+    pipeline::RunOptions run;
+    run.home_check = options.home_check;
+    run.speed = options.speed;
+    run.journal = &journal;
+    run.journal_id = planned.journal_job;
+    run.stop = &reporter.halt;
+    pipeline::RunResult result;
+    try {
+      result = pipeline::run_jobs(streamer, profile, planned.pages, run, reporter);
+    } catch (const std::exception& e) {  // the machine was lost: its position is unknown
+      queue.needs_attention(job->id, options.machine, resume, e.what());
+      log(name + ": needs attention: " + e.what());
+      throw;
+    }
+    if (!reporter.queue_lost.empty()) {
+      throw QueueError("the queue was lost while writing " + name +
+                       " (stopped with the pen lifted; " + "its journal job " +
+                       std::to_string(planned.journal_job) +
+                       " can be resumed): " + reporter.queue_lost);
+    }
+    if (result.state == journal::kDone) {
+      queue.finish(job->id, options.machine);
+      log(name + ": done" + (result.lost_steps ? " (the home check found steps lost)" : ""));
+      ++summary.done;
+    } else if (reporter.cancelled) {
+      log(name + ": cancelled; stopped with the pen lifted");
+    } else {
+      const std::string why = result.message.empty() ? result.state : result.message;
+      queue.needs_attention(job->id, options.machine, resume, why);
+      log(name + ": needs attention: " + why);
+      ++summary.need_attention;
+    }
+  }
+  return summary;
+}
+
+}  // namespace fleet
