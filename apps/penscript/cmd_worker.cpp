@@ -27,6 +27,7 @@ struct WorkerArgs {
   bool until_empty = false;
   bool home_check = true;
   double poll_s = 2;
+  double offline_after_s = 60;
 };
 
 std::atomic<bool> g_stop{false};
@@ -66,6 +67,7 @@ int run_worker(const WorkerArgs& a) {
   o.machine = a.name.empty() ? default_name(a) : a.name;
   o.until_empty = a.until_empty;
   o.poll_s = a.poll_s;
+  o.offline_after_s = a.offline_after_s;
   o.speed = a.vm ? a.vm_speed : 1.0;
   o.home_check = a.home_check;
   o.stop_for_sheets = !a.vm;
@@ -101,6 +103,11 @@ const app::CommandRegistration kWorker{app::Command{
       sub.add_option("--poll", a->poll_s, "seconds between looks at an empty queue")
           ->capture_default_str()
           ->check(CLI::Range(0.05, 600.0));
+      sub.add_option("--offline-after", a->offline_after_s,
+                     "seconds without a heartbeat after which another machine counts as offline "
+                     "and its jobs are released (0: never)")
+          ->capture_default_str()
+          ->check(CLI::Range(0.0, 86400.0));
       sub.add_flag("!--no-home-check", a->home_check,
                    "do not home after each job to check for lost steps");
       sub.add_option("--profile", a->profile_file, "machine profile JSON");

@@ -136,6 +136,10 @@ WorkerSummary run_worker(Queue& queue, link::Streamer& streamer, const machine::
                          const WorkerLog& log) {
   WorkerSummary summary;
   while (!stopped(options)) {
+    if (options.offline_after_s > 0) {
+      const Reaped r = queue.reap(static_cast<int64_t>(options.offline_after_s * 1000));
+      for (const std::string& m : r.machines) log("machine " + m + " is offline");
+    }
     const std::optional<Job> job = queue.claim(options.machine);
     if (!job) {
       if (options.until_empty) break;

@@ -21,8 +21,11 @@ struct WorkerOptions {
   bool until_empty = false;  // stop when nothing is waiting for this machine
   double poll_s = 2;         // between claims while nothing waits
   double heartbeat_s = 2;    // while writing
-  double speed = 1;          // machine time per wall time (the virtual machine's speed-up)
-  bool home_check = true;    // after each job, home and check for lost steps
+  // Before each claim, machines silent this long are shown offline and their jobs released
+  // (Queue::reap), so that a fleet needs no one else to notice a dead machine. 0: never.
+  double offline_after_s = 60;
+  double speed = 1;        // machine time per wall time (the virtual machine's speed-up)
+  bool home_check = true;  // after each job, home and check for lost steps
   // A real machine needs a person to put in each page after the first: the job then stops before
   // it, needing attention, and goes on from that page once confirmed. The virtual machine does not.
   bool stop_for_sheets = true;
