@@ -61,4 +61,8 @@ bool DeadlineServer::process_and_close_socket(int sock) {
   return served;
 }
 
+void DeadlineServer::widen_listen_backlog() {
+  if (svr_sock_ != INVALID_SOCKET) ::listen(svr_sock_, SOMAXCONN);
+}
+
 }  // namespace server

@@ -20,6 +20,10 @@ class DeadlineServer : public httplib::Server {
   void set_worker_threads(size_t threads);
   // The time from accepting a connection by which its request must have arrived in full.
   void set_request_deadline(std::chrono::milliseconds deadline) { request_deadline_ = deadline; }
+  // After bind_to_port(): lets the kernel hold SOMAXCONN connections waiting to be accepted instead
+  // of cpp-httplib's 5, so that a crowd of slow clients is accepted (and its deadlines start) at
+  // once rather than over seconds of SYN retries.
+  void widen_listen_backlog();
 
  private:
   bool process_and_close_socket(int sock) override;

@@ -262,6 +262,7 @@ int Server::start() {
   }
   d.policy.guard = GuardConfig{d.options.bind_host, d.bound_port};
   d.session->start();
+  d.http.widen_listen_backlog();
   d.thread = std::thread([&d] { d.http.listen_after_bind(); });
   return d.bound_port;
 }

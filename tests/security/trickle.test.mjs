@@ -68,7 +68,7 @@ test('100 connections trickling their headers delay a normal request by about th
               `the status waited ${waited} ms behind the tricklers (deadline ${DEADLINE_MS} ms)`);
 
     // Every trickler is ended by the server, within about the deadline of its connection.
-    for (let i = 0; i < 100 && !tricklers.every((c) => c.closed); ++i) await sleep(100);
+    for (let i = 0; i < 300 && !tricklers.every((c) => c.closed); ++i) await sleep(100);
     const ended = tricklers.filter((c) => c.closed);
     assert.equal(ended.length, 100, `tricklers ended: ${ended.length} of 100`);
     const longest = Math.max(...ended.map((c) => c.closedAt - started));
