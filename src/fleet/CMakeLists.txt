@@ -7,7 +7,8 @@ add_library(penscript_fleet open_queue.cpp states.cpp schema.cpp sql_queue.cpp s
                             postgres_db.cpp batch_files.cpp queue_view.cpp)
 target_include_directories(penscript_fleet PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(penscript_fleet PUBLIC nlohmann_json::nlohmann_json
-                                      PRIVATE SQLite::SQLite3 PkgConfig::PQXX penscript_warnings)
+                                      PRIVATE SQLite::SQLite3 PkgConfig::PQXX penscript_paths
+                                              penscript_warnings)
 
 # The worker: a machine's loop over the queue, writing each job through the job pipeline.
 add_library(penscript_fleet_worker document_pages.cpp worker.cpp)

@@ -4,6 +4,7 @@
 #include "fleet/queue.h"
 #include "fleet/sql_db.h"
 #include "fleet/sql_queue.h"
+#include "paths/user_data.h"
 
 namespace fleet {
 namespace {
@@ -15,16 +16,9 @@ bool starts_with(const std::string& s, const std::string& prefix) {
 }  // namespace
 
 std::string default_queue_path() {
-  const char* xdg = std::getenv("XDG_DATA_HOME");
-  std::string base;
-  if (xdg && *xdg) {
-    base = xdg;
-  } else {
-    const char* home = std::getenv("HOME");
-    if (!home || !*home) throw QueueError("queue: neither XDG_DATA_HOME nor HOME is set");
-    base = std::string(home) + "/.local/share";
-  }
-  return base + "/penscript/queue.db";
+  const std::optional<std::string> dir = paths::user_data_dir();
+  if (!dir) throw QueueError("queue: neither XDG_DATA_HOME nor HOME is set");
+  return *dir + "/queue.db";
 }
 
 std::string default_queue_url() {

@@ -2,7 +2,7 @@
 find_package(SQLite3 REQUIRED)
 add_library(penscript_journal journal.cpp progress_writer.cpp resume_check.cpp)
 target_include_directories(penscript_journal PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(penscript_journal PUBLIC penscript_machine SQLite::SQLite3 nlohmann_json::nlohmann_json
+target_link_libraries(penscript_journal PUBLIC penscript_machine penscript_paths SQLite::SQLite3 nlohmann_json::nlohmann_json
                                         PRIVATE penscript_warnings)
 
 if(BUILD_TESTING)

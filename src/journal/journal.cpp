@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "machine/job_json.h"
+#include "paths/user_data.h"
 #include "sqlite/statement.h"
 
 namespace journal {
@@ -64,16 +65,9 @@ size_t JobEntry::current_page() const {
 }
 
 std::string Journal::default_path() {
-  const char* xdg = std::getenv("XDG_DATA_HOME");
-  std::string base;
-  if (xdg && *xdg) {
-    base = xdg;
-  } else {
-    const char* home = std::getenv("HOME");
-    if (!home || !*home) throw JournalError("journal: neither XDG_DATA_HOME nor HOME is set");
-    base = std::string(home) + "/.local/share";
-  }
-  return base + "/penscript/journal.db";
+  const std::optional<std::string> dir = paths::user_data_dir();
+  if (!dir) throw JournalError("journal: neither XDG_DATA_HOME nor HOME is set");
+  return *dir + "/journal.db";
 }
 
 Journal::Journal(const std::string& path) : path_(path) {
