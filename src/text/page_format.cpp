@@ -38,17 +38,23 @@ Zone return_zone(double address_x, double top_clear) {
   return {10, 8, address_x - 15, top_clear - 10};
 }
 
-// Deutsche Post's zones for DIN envelopes (DL, C5, C6): the address at least 15 mm from the left,
-// right and bottom edges and 40 mm below the top; the bottom 15 mm is the coding strip for the
-// sorting barcode; the stamp corner is 74 x 40 mm at the top right. The block starts right of
-// centre (45 % of the width) and in the lower half, as on a hand-addressed envelope.
-PageFormat din_envelope(const std::string& name, const std::string& what, double w, double h) {
+// An envelope's name, description and size; its zones are the postal service's.
+PageFormat envelope(const std::string& name, const std::string& what, double w, double h) {
   PageFormat f;
   f.name = name;
   f.description = what + " envelope, " + mm(w) + " x " + mm(h) + " mm";
   f.width_mm = w;
   f.height_mm = h;
   f.envelope = true;
+  return f;
+}
+
+// Deutsche Post's zones for DIN envelopes (DL, C5, C6): the address at least 15 mm from the left,
+// right and bottom edges and 40 mm below the top; the bottom 15 mm is the coding strip for the
+// sorting barcode; the stamp corner is 74 x 40 mm at the top right. The block starts right of
+// centre (45 % of the width) and in the lower half, as on a hand-addressed envelope.
+PageFormat din_envelope(const std::string& name, const std::string& what, double w, double h) {
+  PageFormat f = envelope(name, what, w, h);
   const double x = std::max(0.45 * w, 15.0), y = std::max(40.0, h / 2);
   f.text = {x, y, w - 15 - x, h - 15 - y};
   f.return_address = return_zone(x, 40);
@@ -61,12 +67,7 @@ PageFormat din_envelope(const std::string& name, const std::string& what, double
 // 4 3/4 in. The block starts right of centre and in the lower half; the stamp corner is kept clear
 // as on the DIN envelopes.
 PageFormat us_envelope(const std::string& name, const std::string& what, double w, double h) {
-  PageFormat f;
-  f.name = name;
-  f.description = what + " envelope, " + mm(w) + " x " + mm(h) + " mm";
-  f.width_mm = w;
-  f.height_mm = h;
-  f.envelope = true;
+  PageFormat f = envelope(name, what, w, h);
   const double x = 0.45 * w, y = std::max(h - 2.75 * kInch, h / 2);
   f.text = {x, y, w - 0.5 * kInch - x, h - 0.625 * kInch - y};
   f.return_address = return_zone(x, 40);
