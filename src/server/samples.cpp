@@ -33,34 +33,6 @@ std::string fixed(double v, int decimals) {
   return o.str();
 }
 
-// The value of attribute `key` in the first <TextLine ...> element, XML entities decoded.
-std::string iam_text_line(const std::string& xml) {
-  const size_t at = xml.find("<TextLine");
-  if (at == std::string::npos) return "";
-  const size_t end = xml.find('>', at);
-  const size_t key = xml.find(" text=\"", at);
-  if (end == std::string::npos || key == std::string::npos || key > end) return "";
-  const size_t start = key + 7, stop = xml.find('"', start);
-  if (stop == std::string::npos || stop > end) return "";
-  std::string raw = xml.substr(start, stop - start), out;
-  static const std::pair<const char*, char> entities[] = {
-      {"&quot;", '"'}, {"&apos;", '\''}, {"&lt;", '<'}, {"&gt;", '>'}, {"&amp;", '&'}};
-  for (size_t i = 0; i < raw.size();) {
-    bool replaced = false;
-    for (const auto& [name, c] : entities) {
-      const std::string n = name;
-      if (raw.compare(i, n.size(), n) == 0) {
-        out += c;
-        i += n.size();
-        replaced = true;
-        break;
-      }
-    }
-    if (!replaced) out += raw[i++];
-  }
-  return out;
-}
-
 ink::Ink ink_from_json_value(const json& value, const std::string& where) {
   try {
     return ink::from_json(value.dump());
@@ -159,15 +131,7 @@ std::vector<ink::Ink> read_sample_file(const std::string& file_name, const std::
     } catch (const synth::corpus::CorpusError& e) {
       throw SampleError(e.what());
     }
-    size_t text_lines = 0;
-    for (size_t at = content.find("<TextLine"); at != std::string::npos;
-         at = content.find("<TextLine", at + 1))
-      ++text_lines;
-    if (text_lines > 1) {
-      throw SampleError(file_name + ": the file holds " + std::to_string(text_lines) +
-                        " lines of a form; import IAM-OnDB's line-stroke files, one line each");
-    }
-    ink.text = text.empty() ? iam_text_line(content) : text;
+    if (!text.empty()) ink.text = text;  // the person's text wins over the file's own
     if (ink.text.empty()) {
       throw SampleError(
           file_name +

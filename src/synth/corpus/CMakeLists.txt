@@ -3,7 +3,7 @@
 add_library(penscript_corpus corpus.cpp iam_ondb.cpp text_gen.cpp generate.cpp
   detokenize.cpp unipen.cpp unipen_lines.cpp unipen_corpus.cpp unipen_sheet.cpp)
 target_include_directories(penscript_corpus PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(penscript_corpus PUBLIC penscript_font penscript_ink nlohmann_json::nlohmann_json
+target_link_libraries(penscript_corpus PUBLIC penscript_font penscript_ink penscript_svg nlohmann_json::nlohmann_json
                                        PRIVATE penscript_warnings)
 
 if(BUILD_TESTING)

@@ -83,8 +83,10 @@ Record read_ink_json(const std::string& path, int writer = -1);
 
 // IAM-OnDB line-stroke XML (<WhiteboardCaptureSession><StrokeSet><Stroke><Point x= y= time=/>...).
 // The raw whiteboard units are kept in the ink (x right, y down, t in seconds from the first
-// point); see normalize_line() to bring it to millimetres. Throws CorpusError naming the stroke and
-// point.
+// point); see normalize_line() to bring it to millimetres. The ink's text is the one
+// <Transcription><TextLine text="..."> when the file has it (line-stroke files do not; a whole
+// form with several is refused). Parsed by Expat with limits; throws CorpusError naming the file
+// and the line, stroke or point.
 ink::Ink parse_iam_ondb_xml(const std::string& xml_text, const std::string& name = "<xml>");
 ink::Ink read_iam_ondb_xml(const std::string& path);
 

@@ -157,11 +157,17 @@ TEST(IamOnDb, BrokenFilesNameStrokeAndPoint) {
   EXPECT_THROW(parse_iam_ondb_xml("<StrokeSet><Stroke><Point x=\"1\"/></Stroke></StrokeSet>"),
                CorpusError);
   EXPECT_THROW(read_iam_ondb_xml("/nonexistent.xml"), CorpusError);
-  try {  // a quote that never ends: the element never closes
-    parse_iam_ondb_xml("<StrokeSet><Stroke><Point x=\"1 y='2'/></Stroke></StrokeSet>", "q.xml");
+  try {  // a quote that never ends: not well-formed XML, named by file and line
+    parse_iam_ondb_xml("<StrokeSet>\n<Stroke><Point x=\"1 y='2'/></Stroke></StrokeSet>", "q.xml");
     FAIL() << "no error";
   } catch (const CorpusError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("q.xml: an element at offset 19 never closes"));
+    EXPECT_THAT(e.what(), HasSubstr("q.xml: line 2: "));
+  }
+  try {  // a <Point> directly in the <StrokeSet>, named by its line
+    parse_iam_ondb_xml("<StrokeSet>\n\n<Point x=\"1\" y=\"2\"/></StrokeSet>", "p.xml");
+    FAIL() << "no error";
+  } catch (const CorpusError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("p.xml: line 3: a <Point> outside any <Stroke>"));
   }
   // Attributes by whole name, either quote, spaces around '='.
   const ink::Ink ink = parse_iam_ondb_xml(
@@ -170,6 +176,27 @@ TEST(IamOnDb, BrokenFilesNameStrokeAndPoint) {
   ASSERT_EQ(ink.strokes[0].size(), 1u);
   EXPECT_DOUBLE_EQ(ink.strokes[0][0].x, 3);
   EXPECT_DOUBLE_EQ(ink.strokes[0][0].y, 4);
+}
+
+TEST(IamOnDb, TextFromItsTranscriptionAndFormsRefused) {
+  const std::string xml = kIamXml;
+  const size_t set = xml.find("<StrokeSet>"), set_end = xml.find("</StrokeSet>") + 12;
+  const std::string strokes = xml.substr(set, set_end - set);
+  EXPECT_EQ(parse_iam_ondb_xml(strokes).text, "");  // a line-stroke file has no text
+  const ink::Ink ink = parse_iam_ondb_xml(
+      "<Session><Transcription><TextLine text=\"Ada &amp; B&#246;b\"/></Transcription>" + strokes +
+      "</Session>");
+  EXPECT_EQ(ink.text,
+            "Ada & B\xC3\xB6"
+            "b");  // entities decoded by the XML parser, as UTF-8
+  try {
+    parse_iam_ondb_xml(
+        "<Session><TextLine text=\"one\"/><TextLine text=\"two\"/>" + strokes + "</Session>",
+        "form.xml");
+    FAIL() << "a form was read as one line";
+  } catch (const CorpusError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("form.xml: the file holds 2 lines of a form"));
+  }
 }
 
 // A small word list keeps the test fast (the full dictionary is 100k words).
