@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -409,6 +410,15 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
   auto say = [&](const std::string& s) {
     if (options.progress) options.progress(s);
   };
+  // The folders of what it writes, made now: the first checkpoint comes minutes into the run, too
+  // late to learn that `-o runs/anna/net.psrnn` had no folder.
+  for (const std::string& path : {options.model_path, ckpt_path, log_path}) {
+    const std::filesystem::path parent = std::filesystem::absolute(path).parent_path();
+    std::error_code ec;
+    std::filesystem::create_directories(parent, ec);
+    if (ec)
+      throw std::runtime_error("cannot make the folder " + parent.string() + ": " + ec.message());
+  }
   torch::set_num_threads(std::max(1, options.threads));
 
   // Where we start: a fresh network, or the checkpoint.

@@ -52,6 +52,18 @@ TEST(Trainer, TinyModelOverfitsOneBatch) {
   EXPECT_LT(after, before - 1.5) << "before " << before << " after " << after;
 }
 
+TEST(Trainer, MakesTheFoldersOfWhatItWrites) {
+  const std::string dir = testing::temp_dir("folders");
+  TrainOptions o = tiny_options(dir);
+  o.model_path = dir + "/runs/anna/model.psrnn";
+  o.checkpoint_path = dir + "/checkpoints/model.ckpt";
+  o.steps = 1;
+  train(o, testing::synthetic_lines(kTexts, 1), {});
+  EXPECT_TRUE(std::ifstream(o.model_path).good());
+  EXPECT_TRUE(std::ifstream(o.checkpoint_path).good());
+  EXPECT_TRUE(std::ifstream(o.model_path + ".log.csv").good());
+}
+
 TEST(Trainer, ResumeAfterStopMatchesUninterruptedRun) {
   const auto lines = testing::synthetic_lines(kTexts, 5);
   const std::string straight_dir = testing::temp_dir("straight");
