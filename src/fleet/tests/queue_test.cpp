@@ -234,6 +234,11 @@ TEST_P(QueueTest, InterruptedJobStaysWithItsMachineUntilConfirmed) {
   q_->confirm(j);
   EXPECT_FALSE(q_->claim("c"));
   EXPECT_EQ(q_->claim("a")->id, j);
+  // Resumed and finished, it no longer shows why it was once stopped.
+  q_->start(j, "a");
+  q_->finish(j, "a");
+  EXPECT_EQ(q_->job(j).state, JobState::done);
+  EXPECT_EQ(q_->job(j).error, "");
 }
 
 TEST_P(QueueTest, CancelWhileWritingTellsTheWorkerToStop) {
