@@ -2,15 +2,31 @@
 
 #include <nlohmann/json.hpp>
 
+#include "machine/profile.h"
+
 namespace journal {
 
 using nlohmann::json;
 
-std::vector<std::string> profile_differences(const std::string& was, const std::string& now) {
-  const json a = json::parse(was, nullptr, false), b = json::parse(now, nullptr, false);
-  if (a.is_discarded() || b.is_discarded()) {
-    throw JournalError("journal: a machine profile that is not JSON");
+namespace {
+
+// The profile with every key spelled out: one written before a key existed reads with that key's
+// default, which is what that older penscript did, so an upgrade alone changes nothing. Text that
+// is JSON but no profile any more (a key since removed) is compared as written.
+json complete_profile(const std::string& text) {
+  json raw = json::parse(text, nullptr, false);
+  if (raw.is_discarded()) throw JournalError("journal: a machine profile that is not JSON");
+  try {
+    return json::parse(machine::profile_to_json(machine::parse_profile(text)));
+  } catch (const machine::ProfileError&) {
+    return raw;
   }
+}
+
+}  // namespace
+
+std::vector<std::string> profile_differences(const std::string& was, const std::string& now) {
+  const json a = complete_profile(was), b = complete_profile(now);
   std::vector<std::string> paths;
   for (const json& op : json::diff(a, b)) {
     const std::string path = op.value("path", "");

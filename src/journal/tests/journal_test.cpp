@@ -203,4 +203,17 @@ TEST(ResumeCheck, SaysWhyAJobCannotBeResumed) {
   EXPECT_THROW(journal::profile_differences("{", profile), journal::JournalError);
 }
 
+TEST(ResumeCheck, AKeyAddedSinceTheJobWasWrittenCountsAsItsDefault) {
+  // A journal from before firmware.compensate_backlash existed: its default (off) is what that
+  // version did, so the same machine resumes; turning it on is a change.
+  const std::string old_profile = R"({"name":"m","pen":{"up_z_mm":8}})";
+  const std::string now =
+      R"({"name":"m","pen":{"up_z_mm":8},"firmware":{"compensate_backlash":false}})";
+  EXPECT_TRUE(journal::profile_differences(old_profile, now).empty());
+  const std::string on =
+      R"({"name":"m","pen":{"up_z_mm":8},"firmware":{"compensate_backlash":true}})";
+  EXPECT_EQ(journal::profile_differences(old_profile, on),
+            std::vector<std::string>{"/firmware/compensate_backlash"});
+}
+
 }  // namespace
