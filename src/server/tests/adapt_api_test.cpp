@@ -20,41 +20,19 @@
 #include <sstream>
 #include <thread>
 
+#include "api_calls.h"
 #include "server/server.h"
 #include "synth/rnn/model_file.h"
 #include "synth/rnn/rnn_engine.h"
 #include "synth/rnn/style_file.h"
 #include "synth/rnn/trainer.h"
-#include "test_token.h"
 
 namespace {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-// Strokes as the browser sends them ([x, y, t] in mm, y down): one loop per character, 2.5 mm
-// wide, an ascender to 6 mm, 12 points per character `dt_s` seconds apart, a pen lift at each
-// space.
-json strokes_for(const std::string& text, double dt_s = 0.01) {
-  json strokes = json::array(), stroke = json::array();
-  double x = 0, t = 0;
-  for (char c : text) {
-    if (c == ' ') {
-      if (!stroke.empty()) strokes.push_back(stroke);
-      stroke = json::array();
-      x += 2.5;
-      continue;
-    }
-    for (int i = 0; i < 12; ++i) {
-      const double a = i / 12.0;
-      stroke.push_back({x + a * 2.5, i == 6 ? -6.0 : -1.25 - 1.25 * std::cos(2 * M_PI * a), t});
-      t += dt_s;
-    }
-    x += 2.5;
-  }
-  if (!stroke.empty()) strokes.push_back(stroke);
-  return strokes;
-}
+using server::test::strokes_for;
 
 // A random network that knows " abc", as in src/synth/rnn/tests/adapt_test.cpp, with a
 // fast-moving attention so that it finishes its lines when it writes; with `points_per_second`,
@@ -154,7 +132,7 @@ class AdaptEvents {
   std::thread thread_;
 };
 
-class AdaptApiTest : public ::testing::Test {
+class AdaptApiTest : public ::testing::Test, protected server::test::ApiCalls {
  protected:
   static void SetUpTestSuite() {
     data_ = fs::temp_directory_path() / ("penscript-adapt-api-" + std::to_string(getpid()));
@@ -178,21 +156,8 @@ class AdaptApiTest : public ::testing::Test {
     fs::remove_all(data_);
   }
 
-  json request(const std::string& method, const std::string& path, const json& body, int expect) {
-    httplib::Client c("127.0.0.1", port_);
-    server::test::authorize(c);
-    c.set_read_timeout(120, 0);
-    httplib::Result r =
-        method == "GET" ? c.Get(path) : c.Post(path, body.dump(), "application/json");
-    EXPECT_TRUE(r) << path;
-    if (!r) return nullptr;
-    EXPECT_EQ(r->status, expect) << method << " " << path << ": " << r->body;
-    return json::parse(r->body, nullptr, false);
-  }
-  json get(const std::string& path, int expect = 200) { return request("GET", path, {}, expect); }
-  json post(const std::string& path, const json& body, int expect = 200) {
-    return request("POST", path, body, expect);
-  }
+  int api_port() const override { return port_; }
+
   json adapt(const std::string& style, const json& body, int expect = 200) {
     return post("/api/styles/" + style + "/adapt", body, expect);
   }
@@ -396,7 +361,8 @@ TEST_F(AdaptApiTest, RefusesWhatItCannotAdaptAndTouchesNothing) {
 // refused at once, naming the line, before any training starts.
 TEST_F(AdaptApiTest, LinesAreCheckedAtTheBaseNetworksPointDensity) {
   for (const char* text : {"abc cab", "bca ab"})
-    post("/api/samples", {{"style", "slow"}, {"text", text}, {"strokes", strokes_for(text, 0.5)}});
+    post("/api/samples",
+         {{"style", "slow"}, {"text", text}, {"strokes", strokes_for(text, 12, 0.5)}});
   write_tiny_model(model_file().string(), 40);
   const json refused = adapt("slow", kQuick, 422);
   write_tiny_model(model_file().string());  // the other tests' network again

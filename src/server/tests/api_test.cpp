@@ -8,15 +8,15 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "api_calls.h"
 #include "server/server.h"
 #include "server/store.h"
-#include "test_token.h"
 
 namespace {
 
 using nlohmann::json;
 
-class ApiTest : public ::testing::Test {
+class ApiTest : public ::testing::Test, protected server::test::ApiCalls {
  protected:
   static void SetUpTestSuite() {
     db_path_ = "/tmp/penscript-api-test-" + std::to_string(getpid()) + ".db";
@@ -36,42 +36,7 @@ class ApiTest : public ::testing::Test {
     std::remove(db_path_.c_str());
   }
 
-  httplib::Client client() {
-    httplib::Client c("127.0.0.1", port_);
-    server::test::authorize(c);
-    c.set_read_timeout(60, 0);
-    return c;
-  }
-  json get(const std::string& path, int expect = 200) {
-    auto r = client().Get(path);
-    EXPECT_TRUE(r) << path;
-    if (!r) return nullptr;
-    EXPECT_EQ(r->status, expect) << path << ": " << r->body;
-    return json::parse(r->body, nullptr, false);
-  }
-  json post(const std::string& path, const json& body, int expect = 200) {
-    auto r = client().Post(path, body.dump(), "application/json");
-    EXPECT_TRUE(r) << path;
-    if (!r) return nullptr;
-    EXPECT_EQ(r->status, expect) << path << ": " << r->body;
-    return json::parse(r->body, nullptr, false);
-  }
-  // Waits (up to 60 s) until no job, homing or jog runs; returns the status.
-  json wait_idle() {
-    json s;
-    for (int i = 0; i < 600; ++i) {
-      s = get("/api/status");
-      if (s.is_object() && !s["busy"].get<bool>()) return s;
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    ADD_FAILURE() << "still busy: " << s.dump();
-    return s;
-  }
-  json home() {
-    wait_idle();
-    post("/api/home", json::object());
-    return wait_idle();
-  }
+  int api_port() const override { return port_; }
 
   static server::Server* server_;
   static int port_;

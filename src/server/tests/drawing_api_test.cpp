@@ -14,9 +14,9 @@
 #include <sstream>
 #include <thread>
 
+#include "api_calls.h"
 #include "server/server.h"
 #include "server/store.h"
-#include "test_token.h"
 
 namespace {
 
@@ -29,7 +29,7 @@ const char* kLineSvg = R"(<svg xmlns="http://www.w3.org/2000/svg" width="20mm" h
   <rect x="15" y="1" width="3" height="3" fill="black"/>
 </svg>)";
 
-class DrawingApiTest : public ::testing::Test {
+class DrawingApiTest : public ::testing::Test, protected server::test::ApiCalls {
  protected:
   static void SetUpTestSuite() {
     db_path_ = "/tmp/penscript-drawing-api-test-" + std::to_string(getpid()) + ".db";
@@ -55,26 +55,7 @@ class DrawingApiTest : public ::testing::Test {
     }
   }
 
-  httplib::Client client() {
-    httplib::Client c("127.0.0.1", port_);
-    server::test::authorize(c);
-    c.set_read_timeout(60, 0);
-    return c;
-  }
-  json get(const std::string& path, int expect = 200) {
-    auto r = client().Get(path);
-    EXPECT_TRUE(r) << path;
-    if (!r) return nullptr;
-    EXPECT_EQ(r->status, expect) << path << ": " << r->body;
-    return json::parse(r->body, nullptr, false);
-  }
-  json post(const std::string& path, const json& body, int expect = 200) {
-    auto r = client().Post(path, body.dump(), "application/json");
-    EXPECT_TRUE(r) << path;
-    if (!r) return nullptr;
-    EXPECT_EQ(r->status, expect) << path << ": " << r->body.substr(0, 400);
-    return json::parse(r->body, nullptr, false);
-  }
+  int api_port() const override { return port_; }
   json upload(const std::string& name, const std::string& content, int expect = 200,
               json extra = json::object()) {
     extra["name"] = name;
@@ -82,16 +63,6 @@ class DrawingApiTest : public ::testing::Test {
     return post("/api/drawings", extra, expect);
   }
   size_t stored() { return get("/api/drawings")["drawings"].size(); }
-  json wait_idle() {
-    json s;
-    for (int i = 0; i < 600; ++i) {
-      s = get("/api/status");
-      if (s.is_object() && !s["busy"].get<bool>()) return s;
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    ADD_FAILURE() << "still busy: " << s.dump();
-    return s;
-  }
 
   static server::Server* server_;
   static int port_;

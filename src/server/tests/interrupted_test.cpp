@@ -10,11 +10,11 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "api_calls.h"
 #include "journal/journal.h"
 #include "machine/transform.h"
 #include "server/server.h"
 #include "server/store.h"
-#include "test_token.h"
 
 namespace {
 
@@ -28,7 +28,7 @@ machine::Job small_page() {
   return machine::Transform(machine::default_profile()).build_job(page);
 }
 
-class Interrupted : public ::testing::Test {
+class Interrupted : public ::testing::Test, protected server::test::ApiCalls {
  protected:
   void SetUp() override {
     db_ = (std::filesystem::temp_directory_path() /
@@ -49,36 +49,8 @@ class Interrupted : public ::testing::Test {
     server_ = std::make_unique<server::Server>(o);
     port_ = server_->start();
   }
-  json get(const std::string& path) {
-    httplib::Client c("127.0.0.1", port_);
-    server::test::authorize(c);
-    c.set_read_timeout(60, 0);
-    auto r = c.Get(path);
-    EXPECT_TRUE(r) << path;
-    if (!r) return nullptr;
-    EXPECT_EQ(r->status, 200) << r->body;
-    return json::parse(r->body, nullptr, false);
-  }
-  json post(const std::string& path, const json& body, int expect) {
-    httplib::Client c("127.0.0.1", port_);
-    server::test::authorize(c);
-    c.set_read_timeout(60, 0);
-    auto r = c.Post(path, body.dump(), "application/json");
-    EXPECT_TRUE(r) << path;
-    if (!r) return nullptr;
-    EXPECT_EQ(r->status, expect) << path << ": " << r->body;
-    return json::parse(r->body, nullptr, false);
-  }
-  json wait_idle() {
-    json s;
-    for (int i = 0; i < 600; ++i) {
-      s = get("/api/status");
-      if (s.is_object() && !s["busy"].get<bool>()) return s;
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    ADD_FAILURE() << "still busy: " << s.dump();
-    return s;
-  }
+  int api_port() const override { return port_; }
+
   std::string db_;
   std::unique_ptr<server::Server> server_;
   int port_ = 0;

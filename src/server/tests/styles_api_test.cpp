@@ -8,38 +8,16 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "api_calls.h"
 #include "server/server.h"
-#include "test_token.h"
 
 namespace {
 
 using nlohmann::json;
 
-// Strokes as the browser sends them ([x, y, t] in mm, y down): one loop per character, 2.5 mm
-// wide, ascenders to 6 mm, `points` points per character, a pen lift at each space.
-json strokes_for(const std::string& text, int points = 12) {
-  json strokes = json::array(), stroke = json::array();
-  double x = 0, t = 0;
-  for (char c : text) {
-    if (c == ' ') {
-      if (!stroke.empty()) strokes.push_back(stroke);
-      stroke = json::array();
-      x += 2.5;
-      continue;
-    }
-    for (int i = 0; i < points; ++i) {
-      const double a = static_cast<double>(i) / points;
-      stroke.push_back(
-          {x + a * 2.5, i == points / 2 ? -6.0 : -1.25 - 1.25 * std::cos(2 * M_PI * a), t});
-      t += 0.01;
-    }
-    x += 2.5;
-  }
-  if (!stroke.empty()) strokes.push_back(stroke);
-  return strokes;
-}
+using server::test::strokes_for;
 
-class StylesApiTest : public ::testing::Test {
+class StylesApiTest : public ::testing::Test, protected server::test::ApiCalls {
  protected:
   static void SetUpTestSuite() {
     db_path_ = "/tmp/penscript-styles-api-test-" + std::to_string(getpid()) + ".db";
@@ -57,28 +35,8 @@ class StylesApiTest : public ::testing::Test {
     std::remove(db_path_.c_str());
   }
 
-  json request(const char* method, const std::string& path, const json* body, int expect) {
-    httplib::Client c("127.0.0.1", port_);
-    server::test::authorize(c);
-    c.set_read_timeout(120, 0);
-    httplib::Result r = std::string(method) == "GET" ? c.Get(path)
-                        : std::string(method) == "DELETE"
-                            ? c.Delete(path)
-                            : c.Post(path, body->dump(), "application/json");
-    EXPECT_TRUE(r) << path;
-    if (!r) return nullptr;
-    EXPECT_EQ(r->status, expect) << method << " " << path << ": " << r->body;
-    return json::parse(r->body, nullptr, false);
-  }
-  json get(const std::string& path, int expect = 200) {
-    return request("GET", path, nullptr, expect);
-  }
-  json post(const std::string& path, const json& body, int expect = 200) {
-    return request("POST", path, &body, expect);
-  }
-  json del(const std::string& path, int expect = 200) {
-    return request("DELETE", path, nullptr, expect);
-  }
+  int api_port() const override { return port_; }
+
   // The style's entry in GET /api/styles, or null.
   json style_entry(const std::string& name) {
     const json all = get("/api/styles");
