@@ -10,7 +10,7 @@ target_include_directories(penscript PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJE
                                               ${PROJECT_SOURCE_DIR})
 target_link_libraries(penscript PRIVATE CLI11::CLI11 penscript_warnings Threads::Threads)
 foreach(lib penscript_ink penscript_text penscript_merge penscript_synth penscript_font penscript_corpus penscript_rnn penscript_machine penscript_journal
-            penscript_link penscript_vm penscript_plot penscript_pipeline penscript_server penscript_fleet penscript_fleet_worker penscript_firmware_core
+            penscript_link penscript_vm penscript_plot penscript_pipeline penscript_server penscript_fleet penscript_fleet_worker penscript_fleet_merge penscript_firmware_core
             penscript_bench_lib)
   if(TARGET ${lib})
     target_link_libraries(penscript PRIVATE ${lib})

@@ -12,9 +12,9 @@
 
 #include "command.h"
 #include "engine_options.h"
+#include "fleet/merge_jobs.h"
 #include "ink/ink_svg.h"
 #include "machine/profile.h"
-#include "machine/transform.h"
 #include "merge/letter.h"
 #include "merge/merge.h"
 #include "synth/engine.h"
@@ -54,24 +54,6 @@ int report(const std::vector<std::string>& problems, size_t total) {
   return 1;
 }
 
-// Each letter as the machine would take it: turned onto the bed if need be, then every point
-// checked against the travel.
-void check_on_machine(const std::vector<merge::Letter>& letters,
-                      const std::vector<merge::Document>& docs, const machine::Profile& profile,
-                      double bed_w, double bed_h) {
-  const machine::Transform transform(profile);
-  std::vector<std::string> problems;
-  for (size_t i = 0; i < letters.size(); ++i) {
-    const text::BedPlacement p = text::fit_on_bed(letters[i].format, bed_w, bed_h);
-    try {
-      transform.build_job(text::onto_bed(letters[i].ink, letters[i].format, p));
-    } catch (const machine::BoundsError& e) {
-      problems.push_back(docs[i].title + ": " + e.what());
-    }
-  }
-  if (!problems.empty()) throw merge::MergeError(problems, problems.size());
-}
-
 int run_merge(const MergeArgs& a) {
   if (a.svg_dir.empty() && a.json_file.empty()) {
     throw std::invalid_argument("say what to make: --svg DIR (previews), --json FILE (documents)");
@@ -87,17 +69,13 @@ int run_merge(const MergeArgs& a) {
     std::unique_ptr<synth::Engine> engine = synth::make_engine(app::engine_name(a.engine));
     merge::MergeOptions mo;
     mo.format = a.format;
-    mo.engine = engine->name();
     mo.options = app::engine_options(a.engine);
-    const std::vector<merge::Document> docs =
-        merge::make_documents(data, body, back ? &*back : nullptr, mo, *engine);
-
     const machine::Profile profile =
         a.profile_file.empty() ? machine::default_profile() : machine::load_profile(a.profile_file);
-    const double bed_w = profile.axes[0].travel_mm - profile.page_offset_x_mm;
-    const double bed_h = profile.axes[1].travel_mm - profile.page_offset_y_mm;
-    const std::vector<merge::Letter> letters = merge::write_letters(docs, *engine, bed_w, bed_h);
-    check_on_machine(letters, docs, profile, bed_w, bed_h);
+    const fleet::CheckedMerge merged =
+        fleet::check_merge(data, body, back ? &*back : nullptr, mo, *engine, profile);
+    const std::vector<merge::Document>& docs = merged.documents;
+    const std::vector<merge::Letter>& letters = merged.letters;
 
     if (!a.svg_dir.empty()) {
       std::filesystem::create_directories(a.svg_dir);

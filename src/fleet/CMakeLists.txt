@@ -16,6 +16,12 @@ target_include_directories(penscript_fleet_worker PUBLIC ${PROJECT_SOURCE_DIR}/s
 target_link_libraries(penscript_fleet_worker PUBLIC penscript_fleet penscript_pipeline penscript_merge
                                              PRIVATE penscript_warnings)
 
+# A mail merge checked and made into one batch of jobs (`queue add --template`, the web Queue page).
+add_library(penscript_fleet_merge merge_jobs.cpp)
+target_include_directories(penscript_fleet_merge PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(penscript_fleet_merge PUBLIC penscript_fleet penscript_merge penscript_machine
+                                            PRIVATE penscript_warnings)
+
 if(BUILD_TESTING)
   # PostgreSQL's server programs, for a throwaway server per test run: Debian's, never another
   # pg_ctl found first on the PATH.
