@@ -1,10 +1,15 @@
 // penscript queue: the job queue a fleet of machines shares (src/fleet): add documents, list the
-// jobs and machines, and a person's decisions (cancel, requeue, confirm, pause).
+// jobs and machines, and a person's decisions (cancel, requeue, confirm, pause). `queue add
+// --template --data` is a mail merge straight into the queue, checked whole first (docs/merge.md).
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "command.h"
+#include "engine_options.h"
 #include "fleet/batch_files.h"
+#include "fleet/merge_jobs.h"
 #include "fleet/queue.h"
 #include "fleet/queue_view.h"
 
@@ -19,6 +24,9 @@ struct QueueArgs {
   int64_t id = 0;
   std::string machine;
   double timeout_s = 60;
+  // queue add --template --data: a merge added as one batch
+  std::string template_file, data_file, format = "card-a6", return_file, profile_file;
+  app::EngineArgs engine;  // --seed is the merge's base seed, as in `penscript merge`
 };
 
 void add_url_option(CLI::App& sub, QueueArgs& a) {
@@ -31,10 +39,60 @@ std::unique_ptr<fleet::Queue> open(const QueueArgs& a) {
   return fleet::open_queue(a.url.empty() ? fleet::default_queue_url() : a.url);
 }
 
+std::string read_file(const std::string& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(std::string("cannot read the ") + what + " " + path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The merge checked whole (every row, every letter on its format and the machine's bed); a bad
+// row is reported with its line and column and nothing is added.
+std::vector<fleet::NewJob> merged_jobs(const QueueArgs& a) {
+  if (a.template_file.empty() != a.data_file.empty())
+    throw std::invalid_argument("a merge needs both --template FILE and --data FILE.csv");
+  fleet::MergeTexts texts;
+  texts.template_text = read_file(a.template_file, "template");
+  texts.template_name = a.template_file;
+  texts.csv_text = read_file(a.data_file, "data");
+  texts.csv_name = a.data_file;
+  if (!a.return_file.empty()) {
+    texts.return_address_text = read_file(a.return_file, "return address");
+    texts.return_address_name = a.return_file;
+  }
+  merge::MergeOptions mo;
+  mo.format = a.format;
+  mo.options = app::engine_options(a.engine);
+  const auto engine = synth::make_engine(app::engine_name(a.engine));
+  const machine::Profile profile =
+      a.profile_file.empty() ? machine::default_profile() : machine::load_profile(a.profile_file);
+  return fleet::merge_jobs(texts, mo, *engine, profile);
+}
+
+int report_refused_merge(const merge::MergeError& e) {
+  std::cerr << "penscript queue: " << e.total << " problem" << (e.total == 1 ? "" : "s")
+            << " in the merge; nothing was added:\n";
+  for (const std::string& p : e.problems) std::cerr << "  " << p << "\n";
+  if (e.total > e.problems.size())
+    std::cerr << "  and " << e.total - e.problems.size() << " more\n";
+  return 1;
+}
+
 int run_add(const QueueArgs& a) {
-  if (a.files.empty() && a.documents.empty())
-    throw fleet::QueueError("nothing to add: give text files, or --documents FILE.json");
+  const bool merging = !a.template_file.empty() || !a.data_file.empty();
+  if (a.files.empty() && a.documents.empty() && !merging)
+    throw fleet::QueueError(
+        "nothing to add: give text files, --documents FILE.json, or --template FILE --data "
+        "FILE.csv");
   std::vector<fleet::NewJob> batch;  // every file read before anything is added
+  if (merging) {
+    try {
+      batch = merged_jobs(a);
+    } catch (const merge::MergeError& e) {
+      return report_refused_merge(e);
+    }
+  }
   for (const std::string& f : a.files)
     for (fleet::NewJob& j : fleet::jobs_from_text_file(f)) batch.push_back(std::move(j));
   if (!a.documents.empty())
@@ -91,6 +149,21 @@ app::CommandRegistration registration{
        add->add_option("FILE", a->files, "Plain text files")->check(CLI::ExistingFile);
        add->add_option("--documents", a->documents, "A JSON array of documents")
            ->check(CLI::ExistingFile);
+       add->add_option("--template", a->template_file,
+                       "A mail merge: the letter's text with {{column}} fields (docs/merge.md)")
+           ->check(CLI::ExistingFile);
+       add->add_option("--data", a->data_file, "The merge's rows: a CSV file with a header row")
+           ->check(CLI::ExistingFile);
+       add->add_option("--format", a->format,
+                       "The merge's card, envelope or sheet: card-a6, card-a7, card-5x7, "
+                       "envelope-dl, envelope-c5, envelope-c6, envelope-us10, a5, a4, letter")
+           ->capture_default_str();
+       add->add_option("--return-address", a->return_file,
+                       "Envelopes: the sender's address, top-left (a template too)")
+           ->check(CLI::ExistingFile);
+       add->add_option("--profile", a->profile_file,
+                       "Machine profile JSON: the bed the merge's letters must fit");
+       app::add_engine_options(*add, a->engine);
        CLI::App* list = sub.add_subcommand("list",
                                            "Each job's state, machine and progress, and "
                                            "the machines");

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "fleet/queue.h"
+#include "merge/merge.h"
 
 namespace {
 
@@ -90,6 +91,35 @@ TEST_F(QueueCli, OneBadFileAddsNothing) {
   EXPECT_EQ(r.status, 1);
   EXPECT_THAT(r.out, HasSubstr("empty.txt has no text"));
   EXPECT_TRUE(fleet::open_queue(url_)->jobs().empty());
+}
+
+// `queue add --template --data`: one job per row, each with its letter's own seed from the base
+// seed, as `penscript merge` derives it; one bad row and nothing is added.
+TEST_F(QueueCli, AddMergeMakesOneJobPerRowOrNone) {
+  const std::string card = file("card.txt", "Dear {{first}},\nthank you.\n");
+  const Result add =
+      run("add --template " + card + " --data " + file("guests.csv", "first\nAda\nAlan\nGrace\n") +
+          " --format card-a6 --engine font --seed 7" + q());
+  ASSERT_EQ(add.status, 0) << add.out;
+  EXPECT_EQ(add.out, "1\n2\n3\n");
+  const std::vector<fleet::Job> jobs = fleet::open_queue(url_)->jobs();
+  ASSERT_EQ(jobs.size(), 3u);
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    EXPECT_EQ(jobs[i].state, fleet::JobState::waiting);
+    EXPECT_EQ(static_cast<uint64_t>(jobs[i].seed), merge::letter_seed(7, i + 1));
+    const nlohmann::json doc = nlohmann::json::parse(jobs[i].document);
+    EXPECT_EQ(doc["format"], "card-a6");
+    EXPECT_EQ(doc["engine"], "font");
+    EXPECT_EQ(doc["seed"], jobs[i].seed);
+  }
+  EXPECT_THAT(jobs[1].title, HasSubstr("Dear Alan"));
+
+  const Result bad = run("add --template " + card + " --data " +
+                         file("bad.csv", "first\nAda\n\"\"\nGrace\n") + " --engine font" + q());
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_THAT(bad.out, HasSubstr("nothing was added"));
+  EXPECT_THAT(bad.out, HasSubstr("line 3, column 'first'"));
+  EXPECT_EQ(fleet::open_queue(url_)->jobs().size(), 3u);
 }
 
 TEST_F(QueueCli, DecisionsAndTheirRefusals) {
