@@ -69,6 +69,10 @@ app::CommandRegistration registration{
                       "Folder of the UI's files (default: the shipped web/)");
        sub.add_option("--profile", options->profile_path,
                       "Machine profile (default: profiles/default.json)");
+       sub.add_option("--queue", options->queue_url,
+                      "The fleet's job queue for the Queue page: sqlite:PATH or "
+                      "postgresql://USER@HOST/DB (default: as penscript queue, $PENSCRIPT_QUEUE, "
+                      "else sqlite:$XDG_DATA_HOME/penscript/queue.db)");
        return [options] { return run_serve(*options); };
      }}};
 

@@ -13,11 +13,12 @@ target_link_libraries(penscript_server_base PUBLIC SQLite::SQLite3 penscript_mac
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/session.cpp)
   add_library(penscript_server server.cpp request_policy.cpp http_json.cpp session.cpp job_plan.cpp
                               job_worker.cpp machine_control.cpp z_fit_api.cpp drawing_library.cpp
-                              drawing_pages.cpp styles.cpp adapt_job.cpp)
+                              drawing_pages.cpp styles.cpp adapt_job.cpp queue_api.cpp
+                              queue_merge_request.cpp)
   target_link_libraries(penscript_server PUBLIC penscript_server_base PkgConfig::HTTPLIB
                         nlohmann_json::nlohmann_json penscript_link penscript_vm penscript_text
                         penscript_synth penscript_plot penscript_journal penscript_pipeline
-                        penscript_paths
+                        penscript_paths penscript_fleet_merge
                         PRIVATE penscript_warnings)
   # The whole-request deadline on every connection (deadline_server.h).
   target_sources(penscript_server PRIVATE request_deadline.cpp deadline_stream.cpp
@@ -34,6 +35,7 @@ if(BUILD_TESTING)
     penscript_test(server_deadline_tests SOURCES tests/request_deadline_test.cpp
                    tests/deadline_stream_test.cpp LIBS penscript_server)
     penscript_test(server_drawing_tests SOURCES tests/drawing_api_test.cpp LIBS penscript_server)
+    penscript_test(server_queue_api_tests SOURCES tests/queue_api_test.cpp LIBS penscript_server)
     penscript_test(server_styles_api_tests SOURCES tests/styles_api_test.cpp LIBS penscript_server)
     # Whether the server must offer the network: a build with it that does not is a failure.
     if(TARGET penscript_rnn)

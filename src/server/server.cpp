@@ -17,6 +17,7 @@
 #include "event_hub.h"
 #include "http_json.h"
 #include "paths/data_dir.h"
+#include "queue_api.h"
 #include "request_policy.h"
 #include "session.h"
 #include "store.h"
@@ -35,6 +36,7 @@ struct Server::Impl {
   std::unique_ptr<Session> session;
   std::unique_ptr<AdaptJob> adapt;  // before styles, which asks it, and so destroyed after it
   std::unique_ptr<Styles> styles;
+  std::unique_ptr<QueueApi> queue;  // the fleet's queue, for the Queue page
   std::thread thread;
   int bound_port = 0;
 
@@ -161,6 +163,7 @@ void Server::Impl::routes() {
   });
   add_style_routes(http, *styles);
   add_adapt_routes(http, *adapt);
+  add_queue_routes(http, *queue);
   get("/api/drawings", [this] { return session->drawings().list(); });
   post("/api/drawings", [this](const json& b) { return session->drawings().upload(b); });
   http.Delete(R"(/api/drawings/(\d{1,18}))",
@@ -221,6 +224,10 @@ Server::Server(ServerOptions options) : impl_(std::make_unique<Impl>()) {
   impl_->styles = std::make_unique<Styles>(
       *impl_->store, impl_->hub,
       [a = impl_->adapt.get()](const std::string& s) { return a->adapted(s); });
+  QueueMergeLimits merge_limits;
+  merge_limits.max_template_chars = impl_->options.max_text_chars;
+  impl_->queue = std::make_unique<QueueApi>(impl_->options.queue_url, impl_->options.profile_path,
+                                            merge_limits);
   Impl& d = *impl_;
   d.hub.set_max_subscribers(d.options.max_event_streams);
   d.policy.token = d.options.token.empty() ? make_access_token() : d.options.token;

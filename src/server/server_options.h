@@ -26,6 +26,9 @@ struct ServerOptions {
   // so that slow or stuck clients leave room for Stop, Pause and the status.
   size_t worker_threads = 48;
   int socket_timeout_s = 5;  // a client silent this long mid-request is dropped
+  // The fleet's job queue the Queue page shows (`penscript queue --queue` URLs); empty: the one
+  // `penscript queue` uses by default (fleet::default_queue_url()).
+  std::string queue_url;
 };
 
 }  // namespace server
