@@ -90,6 +90,7 @@ function(penscript_browser_test name file timeout)
 endfunction()
 penscript_browser_test(browser_ui ui.test.mjs 300)
 penscript_browser_test(browser_drawings drawings.test.mjs 300)
+penscript_browser_test(browser_queue queue.test.mjs 480)
 
 # The Styles page: its prompt lines cover every character (node only), capture in the browser, and
 # post-training from it (needs the network).
