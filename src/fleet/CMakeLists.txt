@@ -23,6 +23,8 @@ target_link_libraries(penscript_fleet_merge PUBLIC penscript_fleet penscript_mer
                                             PRIVATE penscript_warnings)
 
 if(BUILD_TESTING)
+  penscript_test(fleet_merge_tests SOURCES tests/merge_jobs_test.cpp
+                 LIBS penscript_fleet_merge penscript_synth)
   # PostgreSQL's server programs, for a throwaway server per test run: Debian's, never another
   # pg_ctl found first on the PATH.
   file(GLOB penscript_pg_initdbs /usr/lib/postgresql/*/bin/initdb)
