@@ -65,7 +65,7 @@ QueueMergeRequest parse_queue_merge(const nlohmann::json& body, const QueueMerge
   }
   so.x_height_mm = number(body, "size", so.x_height_mm, 0.5, 50);
   so.bias = number(body, "bias", so.bias, 0, 10);
-  so.temperature = number(body, "temperature", so.temperature, 0, 2);
+  so.temperature = number(body, "temperature", so.temperature, 0, 3);  // as --temperature
   const double seed = number(body, "seed", 1, 0, kMaxSeed);
   if (seed != static_cast<double>(static_cast<uint64_t>(seed)))
     throw ApiError(400, "'seed' must be a whole number");
