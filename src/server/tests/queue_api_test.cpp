@@ -11,9 +11,9 @@
 #include <set>
 #include <string>
 
+#include "api_calls.h"
 #include "fleet/queue.h"
 #include "server/server.h"
-#include "test_token.h"
 
 namespace {
 
@@ -21,7 +21,7 @@ using nlohmann::json;
 
 const char* const kCard = "Dear {{first}},\nthank you.\n";
 
-class QueueApiTest : public ::testing::Test {
+class QueueApiTest : public ::testing::Test, protected server::test::ApiCalls {
  protected:
   static void SetUpTestSuite() {
     const std::string base = "/tmp/penscript-queue-api-test-" + std::to_string(getpid());
@@ -48,26 +48,7 @@ class QueueApiTest : public ::testing::Test {
     return fleet::open_queue("sqlite:" + queue_path_);
   }
 
-  httplib::Client client() {
-    httplib::Client c("127.0.0.1", port_);
-    server::test::authorize(c);
-    c.set_read_timeout(60, 0);
-    return c;
-  }
-  json get(const std::string& path, int expect = 200) {
-    auto r = client().Get(path);
-    EXPECT_TRUE(r) << path;
-    if (!r) return nullptr;
-    EXPECT_EQ(r->status, expect) << path << ": " << r->body;
-    return json::parse(r->body, nullptr, false);
-  }
-  json post(const std::string& path, const json& body, int expect = 200) {
-    auto r = client().Post(path, body.dump(), "application/json");
-    EXPECT_TRUE(r) << path;
-    if (!r) return nullptr;
-    EXPECT_EQ(r->status, expect) << path << ": " << r->body;
-    return json::parse(r->body, nullptr, false);
-  }
+  int api_port() const override { return port_; }
   json merge_body(const std::string& csv) {
     return {{"template", kCard},   {"csv", csv},       {"csv_name", "guests.csv"},
             {"format", "card-a6"}, {"engine", "font"}, {"seed", 7}};
