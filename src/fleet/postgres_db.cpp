@@ -88,21 +88,22 @@ class PostgresDb : public Db {
         return;
       } catch (const pqxx::in_doubt_error& e) {
         conn_.reset();
-        throw QueueError("queue: lost " + shown_ +
-                         " while committing; the change may or may not have been made "
-                         "(see `penscript queue list`): " +
-                         e.what());
+        throw QueueUnreachable("queue: lost " + shown_ +
+                               " while committing; the change may or may not have been made "
+                               "(see `penscript queue list`): " +
+                               e.what());
       } catch (const pqxx::broken_connection& e) {
         conn_.reset();
         if (attempt == 0) continue;
-        throw QueueError("queue: cannot reach the PostgreSQL server " + shown_ + ": " +
-                         trimmed(e.what()));
+        throw QueueUnreachable("queue: cannot reach the PostgreSQL server " + shown_ + ": " +
+                               trimmed(e.what()));
       } catch (const pqxx::sql_error& e) {
         // A server shutting down ends its sessions with an error before the socket closes.
         const bool lost = !conn_ || !conn_->is_open() || e.sqlstate().rfind("57P", 0) == 0;
         if (lost) {
           conn_.reset();
           if (attempt == 0) continue;
+          throw QueueUnreachable("queue: lost " + shown_ + ": " + trimmed(e.what()));
         }
         throw QueueError("queue: PostgreSQL " + shown_ + ": " + trimmed(e.what()));
       }
@@ -120,8 +121,8 @@ class PostgresDb : public Db {
     try {
       conn_ = std::make_unique<pqxx::connection>(url_);
     } catch (const pqxx::broken_connection& e) {
-      throw QueueError("queue: cannot reach the PostgreSQL server " + shown_ + ": " +
-                       trimmed(e.what()));
+      throw QueueUnreachable("queue: cannot reach the PostgreSQL server " + shown_ + ": " +
+                             trimmed(e.what()));
     } catch (const std::exception& e) {  // a malformed URI, an unknown option
       throw QueueError("queue: cannot connect to " + shown_ + ": " + trimmed(e.what()));
     }

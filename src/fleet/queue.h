@@ -24,6 +24,13 @@ class QueueError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The server could not be reached, or the connection was lost (before or during a commit): the
+// queue may answer again later, unlike a refusal. A worker waits for it instead of giving up.
+class QueueUnreachable : public QueueError {
+ public:
+  using QueueError::QueueError;
+};
+
 enum class JobState { waiting, claimed, writing, done, failed, needs_attention, cancelled };
 enum class MachineState { idle, writing, paused, offline };
 
