@@ -44,6 +44,15 @@ if(BUILD_TESTING)
   # The same cases on both stores; the PostgreSQL ones need the server the fixture starts.
   gtest_discover_tests(fleet_tests TEST_FILTER "-Postgres*" DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS fleet ENVIRONMENT "${PENSCRIPT_TEST_TOOLS_ENV}")
+  # The worker's own loop, on the in-process virtual machine and a queue that goes away on cue.
+  if(TARGET penscript_vm)
+    add_executable(fleet_worker_tests tests/worker_queue_lost_test.cpp)
+    target_compile_definitions(fleet_worker_tests PRIVATE
+                               FLEET_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+    target_link_libraries(fleet_worker_tests PRIVATE penscript_fleet_worker penscript_vm
+                                                     GTest::gtest_main GTest::gmock penscript_warnings)
+    gtest_discover_tests(fleet_worker_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fleet)
+  endif()
   if(penscript_pg_initdb)
     get_filename_component(pg_bin ${penscript_pg_initdb} DIRECTORY)
     add_test(NAME fleet_postgres_start COMMAND bash ${pg_script} start ${pg_dir} ${pg_bin})

@@ -1,6 +1,8 @@
 #include "fleet/worker.h"
 
 #include <chrono>
+#include <cstdio>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <thread>
 #include <vector>
@@ -16,7 +18,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // Reports a job's progress to the queue at most every heartbeat, and turns a cancel, a stop asked
-// for and a queue that cannot be reached into a stop between moves (the pen lifted).
+// for and a queue that cannot be reached or refuses a report into a stop between moves (the pen
+// lifted).
 class QueueReporter : public pipeline::RunObserver {
  public:
   QueueReporter(Queue& queue, const Job& job, const WorkerOptions& options, std::string resume,
@@ -30,7 +33,8 @@ class QueueReporter : public pipeline::RunObserver {
 
   std::atomic<bool> halt{false};
   bool cancelled = false;
-  std::string queue_lost;  // why, when the queue could not be reached
+  std::string queue_lost;     // why, when the queue could not be reached
+  std::string queue_refused;  // why, when it refused a report (the job was taken from us)
 
   std::string before_page(const pipeline::PageJob& page) override {
     if (!options_.stop_for_sheets) return {};
@@ -59,8 +63,11 @@ class QueueReporter : public pipeline::RunObserver {
         halt = true;
       }
       if (queue_.heartbeat(options_.machine) == MachineState::paused) halt = true;
-    } catch (const QueueError& e) {
+    } catch (const QueueUnreachable& e) {
       queue_lost = e.what();
+      halt = true;
+    } catch (const QueueError& e) {
+      queue_refused = e.what();
       halt = true;
     }
   }
@@ -91,6 +98,32 @@ void idle(const WorkerOptions& o) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
 }
+
+// Runs steps against the queue and, while it cannot be reached, waits: the worker takes no new
+// job and reports nothing until it answers, saying once that it is gone and once that it is back.
+struct QueueWait {
+  const WorkerOptions& options;
+  const WorkerLog& log;
+  bool gone = false;
+
+  // Runs `step` until it gets through; false when told to stop first.
+  bool until_answered(const std::function<void()>& step) {
+    for (;;) {
+      try {
+        step();
+        if (gone) log("the queue answers again");
+        gone = false;
+        return true;
+      } catch (const QueueUnreachable& e) {
+        if (!gone) log(std::string("the queue cannot be reached; waiting for it: ") + e.what());
+        gone = true;
+      }
+      if (stopped(options)) return false;
+      idle(options);
+      if (stopped(options)) return false;
+    }
+  }
+};
 
 struct Planned {
   std::vector<pipeline::PageJob> pages;
@@ -135,70 +168,131 @@ WorkerSummary run_worker(Queue& queue, link::Streamer& streamer, const machine::
                          journal::Journal& journal, const WorkerOptions& options,
                          const WorkerLog& log) {
   WorkerSummary summary;
+  QueueWait wait{options, log};
+  const std::string& me = options.machine;
   while (!stopped(options)) {
-    if (options.offline_after_s > 0) {
-      const Reaped r = queue.reap(static_cast<int64_t>(options.offline_after_s * 1000));
-      for (const std::string& m : r.machines) log("machine " + m + " is offline");
-    }
-    const std::optional<Job> job = queue.claim(options.machine);
+    std::optional<Job> job;
+    const bool answered = wait.until_answered([&] {
+      if (options.offline_after_s > 0) {
+        const Reaped r = queue.reap(static_cast<int64_t>(options.offline_after_s * 1000));
+        for (const std::string& m : r.machines) log("machine " + m + " is offline");
+      }
+      job = queue.claim(me);
+    });
+    if (!answered) break;
     if (!job) {
       if (options.until_empty) break;
       idle(options);
       continue;
     }
     const std::string name = "job " + std::to_string(job->id) + " (" + job->title + ")";
+    // A step whose commit was lost in doubt may have been made: then it is done already.
+    const auto settle = [&](JobState after, const std::function<void()>& step) {
+      bool lost = false;
+      return wait.until_answered([&] {
+        try {
+          step();
+        } catch (const QueueUnreachable&) {
+          lost = true;
+          throw;
+        } catch (const QueueError&) {
+          const Job j = queue.job(job->id);
+          if (!lost || j.state != after || j.machine != me) throw;
+        }
+      });
+    };
     Planned planned;
     try {
       planned = plan(*job, profile, journal);
     } catch (const std::exception& e) {  // a document it cannot write: nothing moved
-      queue.start(job->id, options.machine);
-      queue.fail(job->id, options.machine, e.what());
-      log(name + ": failed: " + e.what());
+      const std::string why = e.what();
+      settle(JobState::writing, [&] { queue.start(job->id, me); });
+      settle(JobState::failed, [&] { queue.fail(job->id, me, why); });
+      log(name + ": failed: " + why);
       ++summary.failed;
       continue;
     }
     const size_t total = planned.done_before + moves_left(planned.pages);
     const std::string resume = resume_point_json(journal.path(), planned.journal_job);
-    queue.start(job->id, options.machine);
-    queue.progress(job->id, options.machine, static_cast<int64_t>(planned.done_before),
-                   static_cast<int64_t>(total), resume);
+    if (!settle(JobState::writing, [&] { queue.start(job->id, me); }) || !wait.until_answered([&] {
+          queue.progress(job->id, me, static_cast<int64_t>(planned.done_before),
+                         static_cast<int64_t>(total), resume);
+        })) {
+      break;
+    }
     log(name + ": writing " + std::to_string(planned.pages.size()) + " page(s), " +
         std::to_string(total) + " moves (journal job " + std::to_string(planned.journal_job) + ")" +
         (planned.done_before ? ", continuing from move " + std::to_string(planned.done_before + 1)
                              : ""));
+    const double clock_before = options.machine_clock_s ? options.machine_clock_s() : 0;
 
-    QueueReporter reporter(queue, *job, options, resume, planned.done_before, total);
-    pipeline::RunOptions run;
-    run.home_check = options.home_check;
-    run.speed = options.speed;
-    run.journal = &journal;
-    run.journal_id = planned.journal_job;
-    run.stop = &reporter.halt;
-    pipeline::RunResult result;
-    try {
-      result = pipeline::run_jobs(streamer, profile, planned.pages, run, reporter);
-    } catch (const std::exception& e) {  // the machine was lost: its position is unknown
-      queue.needs_attention(job->id, options.machine, resume, e.what());
-      log(name + ": needs attention: " + e.what());
-      throw;
-    }
-    if (!reporter.queue_lost.empty()) {
-      throw QueueError("the queue was lost while writing " + name +
-                       " (stopped with the pen lifted; " + "its journal job " +
-                       std::to_string(planned.journal_job) +
-                       " can be resumed): " + reporter.queue_lost);
-    }
-    if (result.state == journal::kDone) {
-      queue.finish(job->id, options.machine);
-      log(name + ": done" + (result.lost_steps ? " (the home check found steps lost)" : ""));
-      ++summary.done;
-    } else if (reporter.cancelled) {
-      log(name + ": cancelled; stopped with the pen lifted");
-    } else {
-      const std::string why = result.message.empty() ? result.state : result.message;
-      queue.needs_attention(job->id, options.machine, resume, why);
-      log(name + ": needs attention: " + why);
-      ++summary.need_attention;
+    for (;;) {  // once, and again each time the queue was lost and came back
+      QueueReporter reporter(queue, *job, options, resume, planned.done_before, total);
+      pipeline::RunOptions run;
+      run.home_check = options.home_check;
+      run.speed = options.speed;
+      run.journal = &journal;
+      run.journal_id = planned.journal_job;
+      run.stop = &reporter.halt;
+      pipeline::RunResult result;
+      try {
+        result = pipeline::run_jobs(streamer, profile, planned.pages, run, reporter);
+      } catch (const std::exception& e) {  // the machine was lost: its position is unknown
+        const std::string why = e.what();
+        settle(JobState::needs_attention, [&] { queue.needs_attention(job->id, me, resume, why); });
+        log(name + ": needs attention: " + why);
+        throw;
+      }
+      if (!reporter.queue_refused.empty()) {
+        throw QueueError("the queue refused a report on " + name +
+                         " (stopped with the pen lifted; its journal job " +
+                         std::to_string(planned.journal_job) +
+                         " can be resumed): " + reporter.queue_refused);
+      }
+      if (!reporter.queue_lost.empty() && result.state != journal::kDone) {
+        // The machine is fine and the job is still ours: wait, pen lifted, then go on from the
+        // journal, unless a person has decided otherwise meanwhile.
+        log(name + ": stopped with the pen lifted until the queue answers: " + reporter.queue_lost);
+        Job now;
+        if (!wait.until_answered([&] { now = queue.job(job->id); })) {
+          log(name + ": left writing; its journal job " + std::to_string(planned.journal_job) +
+              " can be resumed");
+          return summary;
+        }
+        if (now.state == JobState::writing && now.machine == me) {
+          Job again = *job;
+          again.resume_point = resume;
+          planned = plan(again, profile, journal);
+          log(name + ": continuing from move " + std::to_string(planned.done_before + 1));
+          continue;
+        }
+        log(name + ": not continued: it is " + to_string(now.state) + " now");
+        if (now.state == JobState::needs_attention) ++summary.need_attention;
+        break;
+      }
+      if (result.state == journal::kDone) {
+        if (!settle(JobState::done, [&] { queue.finish(job->id, me); })) {
+          log(name + ": written, but the queue was not told before the worker stopped");
+          return summary;
+        }
+        std::string line = name + ": done";
+        if (options.machine_clock_s) {
+          char buf[64];
+          std::snprintf(buf, sizeof buf, " in %.3f s of machine time",
+                        options.machine_clock_s() - clock_before);
+          line += buf;
+        }
+        log(line + (result.lost_steps ? " (the home check found steps lost)" : ""));
+        ++summary.done;
+      } else if (reporter.cancelled) {
+        log(name + ": cancelled; stopped with the pen lifted");
+      } else {
+        const std::string why = result.message.empty() ? result.state : result.message;
+        settle(JobState::needs_attention, [&] { queue.needs_attention(job->id, me, resume, why); });
+        log(name + ": needs attention: " + why);
+        ++summary.need_attention;
+      }
+      break;
     }
   }
   return summary;

@@ -30,6 +30,10 @@ struct WorkerOptions {
   // it, needing attention, and goes on from that page once confirmed. The virtual machine does not.
   bool stop_for_sheets = true;
   const std::atomic<bool>* stop = nullptr;  // true: finish the move, lift the pen, take no more
+  // The machine's clock in seconds (the virtual machine's own time, without its waits for the
+  // host), so that each job's "done" line says how long it took the machine; empty for a real
+  // machine.
+  std::function<double()> machine_clock_s;
 };
 
 // What the worker tells a person (a line each).
@@ -39,9 +43,12 @@ struct WorkerSummary {
   int done = 0, failed = 0, need_attention = 0;
 };
 
-// Runs until `options.stop`, or with until_empty until no job is left for this machine. Throws
-// QueueError when the queue cannot be reached between jobs (a job being written is first stopped
-// with the pen lifted and marked for attention when the queue comes back; here it cannot be).
+// Runs until `options.stop`, or with until_empty until no job is left for this machine. While the
+// queue cannot be reached (QueueUnreachable: a PostgreSQL server restarting) it takes no new job
+// and waits for it; a job being written then stops after the move with the pen lifted, and goes
+// on from its journal once the queue answers and still gives it to this machine. Throws
+// QueueError when the queue refuses a report (the job was taken from this machine) and
+// link::LinkError when the machine is lost (its job then needs attention).
 WorkerSummary run_worker(Queue& queue, link::Streamer& streamer, const machine::Profile& profile,
                          journal::Journal& journal, const WorkerOptions& options,
                          const WorkerLog& log);
