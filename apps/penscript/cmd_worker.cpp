@@ -72,6 +72,7 @@ int run_worker(const WorkerArgs& a) {
   o.home_check = a.home_check;
   o.stop_for_sheets = !a.vm;
   o.stop = &g_stop;
+  if (vm) o.machine_clock_s = [&vm] { return vm->busy_time_s(); };
   std::fprintf(stderr, "worker %s: taking jobs%s (Ctrl-C stops after the move, pen lifted)\n",
                o.machine.c_str(), a.until_empty ? " until none is left" : "");
   std::signal(SIGINT, on_stop);

@@ -49,6 +49,13 @@ void WriteVm::report_to(WriteConsole& console, const std::string& trace_file,
   };
 }
 
+double WriteVm::busy_time_s() {
+  return 1e-6 * impl_->server->with_machine([](vm::VirtualMachine& m) {
+    const vm::VmStats s = m.stats();
+    return s.now_us - s.waited_us;
+  });
+}
+
 void WriteVm::stop() {
   impl_->server->stop();
 }
@@ -63,6 +70,10 @@ WriteVm::WriteVm(const machine::Profile&, const std::string&, double) {
 
 void WriteVm::report_to(WriteConsole&, const std::string&, const std::string&, size_t, double,
                         double) {}
+
+double WriteVm::busy_time_s() {
+  return 0;
+}
 
 void WriteVm::stop() {}
 #endif

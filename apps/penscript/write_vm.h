@@ -22,6 +22,9 @@ class WriteVm {
   // Per page: the page's machine time from the VM's clock, its trace saved and then cleared.
   void report_to(WriteConsole& console, const std::string& trace_file, const std::string& svg,
                  size_t pages, double page_w_mm, double page_h_mm);
+  // The machine's own time since it started, in seconds: its simulated clock less the time it
+  // waited for the host, so that a job's figure does not depend on how busy the computer is.
+  double busy_time_s();
   void stop();
 
  private:

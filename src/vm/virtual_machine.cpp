@@ -216,6 +216,7 @@ bool VirtualMachine::skip_quiet_until(uint64_t t_us) {
   if (!events_.empty()) to = std::min(to, events_.back().at_us);
   if (to <= now_us_) return false;
   // The polls and services skipped stay due: the next run_until() runs each once, at the new time.
+  counts_.waited_us += to - now_us_;
   now_us_ = to;
   return true;
 }

@@ -44,6 +44,9 @@ struct VmStats {
   uint64_t polls = 0, services = 0;
   uint64_t bytes_in = 0, bytes_out = 0;
   uint64_t resets = 0;
+  // Simulated time jumped over while the machine waited for its host (skip_quiet_until): now_us
+  // less this is the time the machine itself needed, however late its host was.
+  uint64_t waited_us = 0;
   uint64_t bytes_dropped = 0, bytes_corrupted = 0, bytes_duplicated = 0;
   JunctionStats junctions;  // since boot or the last clear_junctions()
 };
