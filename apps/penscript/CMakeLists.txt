@@ -16,6 +16,10 @@ foreach(lib penscript_ink penscript_text penscript_merge penscript_synth penscri
     target_link_libraries(penscript PRIVATE ${lib})
   endif()
 endforeach()
+# A worker whose PostgreSQL server restarts meets libpqxx 6.4.5's known leak (src/fleet).
+if(PENSCRIPT_SANITIZE AND TARGET penscript_fleet_lsan)
+  target_link_libraries(penscript PRIVATE penscript_fleet_lsan)
+endif()
 # Put the binary at the top of the build folder, where the README's commands look for it.
 set_target_properties(penscript PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

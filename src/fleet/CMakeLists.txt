@@ -10,6 +10,11 @@ target_link_libraries(penscript_fleet PUBLIC nlohmann_json::nlohmann_json
                                       PRIVATE SQLite::SQLite3 PkgConfig::PQXX penscript_paths
                                               penscript_warnings)
 
+# In the sanitizer build, LeakSanitizer is told of libpqxx 6.4.5's leak on a lost connection
+# (lsan_suppressions.cpp), for penscript and the tests that restart a server under it.
+add_library(penscript_fleet_lsan OBJECT lsan_suppressions.cpp)
+target_link_libraries(penscript_fleet_lsan PRIVATE penscript_warnings)
+
 # The worker: a machine's loop over the queue, writing each job through the job pipeline.
 add_library(penscript_fleet_worker document_pages.cpp worker.cpp)
 target_include_directories(penscript_fleet_worker PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -27,8 +32,7 @@ if(BUILD_TESTING)
 
   set(fleet_test_sources tests/queue_test.cpp tests/sqlite_queue_test.cpp
                          tests/postgres_restart_test.cpp tests/backends.cpp
-                         tests/lsan_suppressions.cpp tests/batch_files_test.cpp
-                         tests/queue_view_test.cpp)
+                         tests/batch_files_test.cpp tests/queue_view_test.cpp)
   foreach(src IN LISTS fleet_test_sources)
     if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
       message(FATAL_ERROR "fleet_tests: ${src} does not exist")
@@ -38,7 +42,8 @@ if(BUILD_TESTING)
   target_compile_definitions(fleet_tests PRIVATE FLEET_PG_DIR="${pg_dir}"
                                                  FLEET_PG_SCRIPT="${pg_script}"
                                                  FLEET_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-  target_link_libraries(fleet_tests PRIVATE penscript_fleet SQLite::SQLite3 PkgConfig::PQXX
+  target_link_libraries(fleet_tests PRIVATE penscript_fleet penscript_fleet_lsan
+                                            SQLite::SQLite3 PkgConfig::PQXX
                                             GTest::gtest_main GTest::gmock Threads::Threads
                                             penscript_warnings)
   # The same cases on both stores; the PostgreSQL ones need the server the fixture starts.
