@@ -30,9 +30,19 @@ if(BUILD_TESTING)
   set(pg_dir ${CMAKE_CURRENT_BINARY_DIR}/pg-fixture)
   set(pg_script ${CMAKE_CURRENT_SOURCE_DIR}/tests/pg_server.sh)
 
+  # The two stores the tests run on (backends.h), for the fleet's tests and the end-to-end ones
+  # (tests/e2e/fleet_batch.cmake), which start their PostgreSQL servers with the same script.
+  add_library(penscript_fleet_test_backends STATIC tests/backends.cpp)
+  target_include_directories(penscript_fleet_test_backends PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_compile_definitions(penscript_fleet_test_backends PRIVATE FLEET_PG_DIR="${pg_dir}"
+                             FLEET_PG_SCRIPT="${pg_script}"
+                             FLEET_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  target_link_libraries(penscript_fleet_test_backends PRIVATE SQLite::SQLite3 PkgConfig::PQXX
+                                                              penscript_warnings)
+
   set(fleet_test_sources tests/queue_test.cpp tests/sqlite_queue_test.cpp
-                         tests/postgres_restart_test.cpp tests/backends.cpp
-                         tests/batch_files_test.cpp tests/queue_view_test.cpp)
+                         tests/postgres_restart_test.cpp tests/batch_files_test.cpp
+                         tests/queue_view_test.cpp)
   foreach(src IN LISTS fleet_test_sources)
     if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
       message(FATAL_ERROR "fleet_tests: ${src} does not exist")
@@ -42,7 +52,8 @@ if(BUILD_TESTING)
   target_compile_definitions(fleet_tests PRIVATE FLEET_PG_DIR="${pg_dir}"
                                                  FLEET_PG_SCRIPT="${pg_script}"
                                                  FLEET_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-  target_link_libraries(fleet_tests PRIVATE penscript_fleet penscript_fleet_lsan
+  target_link_libraries(fleet_tests PRIVATE penscript_fleet penscript_fleet_test_backends
+                                            penscript_fleet_lsan
                                             SQLite::SQLite3 PkgConfig::PQXX
                                             GTest::gtest_main GTest::gmock Threads::Threads
                                             penscript_warnings)

@@ -5,20 +5,18 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
 #include <thread>
 
 #include "fleet/queue.h"
+#include "fleet_cli.h"
 
 namespace {
 
@@ -49,22 +47,12 @@ class WorkerCli : public ::testing::Test {
     std::ofstream(p) << text;
     return p.string();
   }
-  // Runs penscript with `args`; its exit status, and stdout and stderr in `out`.
-  int run(const std::string& args, std::string* out = nullptr) {
-    const std::string cmd = std::string(PENSCRIPT_BIN) + " " + args + " 2>&1";
-    FILE* p = ::popen(cmd.c_str(), "r");
-    if (!p) return -1;
-    std::string text;
-    char buf[4096];
-    for (size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) text.append(buf, n);
-    const int st = ::pclose(p);
-    if (out) *out = text;
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  static int run(const std::string& args, std::string* out = nullptr) {
+    return e2e::penscript(args, out);
   }
   // Queues `letters` merged letters of `text`.
   void add_letters(int letters, const char* text = kShort) {
-    std::string csv = "name\n";
-    for (int i = 0; i < letters; ++i) csv += "N" + std::to_string(i) + "\n";
+    const std::string csv = e2e::names_csv(letters);
     const std::string docs = (dir_ / "docs.json").string();
     ASSERT_EQ(run("merge --template " + file("t.txt", text) + " --data " + file("d.csv", csv) +
                   " --format card-a7 --engine font --seed 3 --json " + docs),
@@ -74,27 +62,12 @@ class WorkerCli : public ::testing::Test {
   }
   // A worker in the background; its output goes to `log`.
   pid_t start_worker(const std::string& name, double speed, const std::string& log) {
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      const std::string cmd = std::string(PENSCRIPT_BIN) + " worker --vm --vm-speed " +
-                              std::to_string(speed) + " --until-empty --poll 0.2 --name " + name +
-                              q() + " > " + log + " 2>&1";
-      ::execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    return pid;
+    return e2e::start_worker(name, speed, log, q());
   }
-  static int wait_for(pid_t pid) {
-    int st = 0;
-    ::waitpid(pid, &st, 0);
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  }
+  static int wait_for(pid_t pid) { return e2e::wait_for(pid); }
   std::unique_ptr<fleet::Queue> queue() { return fleet::open_queue(url_); }
   std::string q() const { return " --queue " + url_; }
-  static std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    return {std::istreambuf_iterator<char>(in), {}};
-  }
+  static std::string slurp(const fs::path& p) { return e2e::slurp(p); }
 
   fs::path dir_;
   std::string url_;
@@ -111,12 +84,9 @@ TEST_F(WorkerCli, FourWorkersWriteEveryLetterExactlyOnce) {
 
   std::map<int64_t, int> written;  // job -> how many "done" lines name it, over all workers
   for (int w = 0; w < 4; ++w) {
-    std::istringstream log(slurp(dir_ / ("w" + std::to_string(w) + ".log")));
-    for (std::string line; std::getline(log, line);) {
-      if (line.rfind("job ", 0) == 0 && line.find("): done") != std::string::npos) {
-        ++written[std::stoll(line.substr(4))];
-      }
-    }
+    for (const auto& [job, n] :
+         e2e::job_lines(slurp(dir_ / ("w" + std::to_string(w) + ".log")), "): done"))
+      written[job] += n;
   }
   const std::vector<fleet::Job> jobs = queue()->jobs();
   ASSERT_EQ(jobs.size(), 12u);
