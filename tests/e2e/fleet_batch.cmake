@@ -9,7 +9,8 @@ if(TARGET penscript AND TARGET penscript_fleet_test_backends)
   target_compile_definitions(fleet_batch_tests PRIVATE PENSCRIPT_BIN="$<TARGET_FILE:penscript>"
                              FLEET_BATCH_TMP="${CMAKE_CURRENT_BINARY_DIR}/fleet-batch")
   add_dependencies(fleet_batch_tests penscript)
+  # LABELS last: gtest_discover_tests (CMake 3.25) passes a list value on as separate words.
   gtest_discover_tests(fleet_batch_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "e2e;fleet" TIMEOUT 300
-                                  ENVIRONMENT "${PENSCRIPT_TEST_TOOLS_ENV}")
+                       PROPERTIES TIMEOUT 300 ENVIRONMENT "${PENSCRIPT_TEST_TOOLS_ENV}"
+                                  LABELS "e2e;fleet")
 endif()
