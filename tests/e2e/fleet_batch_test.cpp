@@ -172,7 +172,11 @@ TEST_P(FleetBatch, FortyLettersOverFourMachinesEachWrittenOnceThroughAServerRest
   }
 }
 
-TEST_P(FleetBatch, AWorkerKilledMidLetterLeavesItWithItsMachineAndTheOthersWriteTheRest) {
+// The reaping is the same SQL on both stores (fleet_tests run it on each), so this runs end to end
+// on SQLite only, to keep the suite short.
+using FleetBatchKill = FleetBatch;
+
+TEST_P(FleetBatchKill, AWorkerKilledMidLetterLeavesItWithItsMachineAndTheOthersWriteTheRest) {
   ASSERT_NO_FATAL_FAILURE(add_letters());
   // vm0 slow enough to be caught mid-letter; the other three fast.
   std::vector<pid_t> workers;
@@ -210,6 +214,10 @@ TEST_P(FleetBatch, AWorkerKilledMidLetterLeavesItWithItsMachineAndTheOthersWrite
 }
 
 INSTANTIATE_TEST_SUITE_P(Stores, FleetBatch, ::testing::Values(Backend::sqlite, Backend::postgres),
+                         [](const ::testing::TestParamInfo<Backend>& i) {
+                           return fleet::testing::backend_name(i.param);
+                         });
+INSTANTIATE_TEST_SUITE_P(Stores, FleetBatchKill, ::testing::Values(Backend::sqlite),
                          [](const ::testing::TestParamInfo<Backend>& i) {
                            return fleet::testing::backend_name(i.param);
                          });
