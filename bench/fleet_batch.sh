@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # The fleet's batch (issue 24): N merged letters queued on a fresh SQLite file and written by K
-# `penscript worker --vm` processes, for each K given; per K, the batch's makespan in machine time
+# `penscript worker --vm` processes, for each K given. Per K: the batch's makespan in machine time
 # (the busiest machine's sum of its letters' machine times, as its worker reports each one: the
-# VM's simulated clock, so not the wall clock's noise), the sum over all letters, the speed-up over
-# the first K, and the real wall time of the whole batch.
-#   bench/fleet_batch.sh [--penscript BIN] [--letters 40] [--speed 400] [--machines "1 2 4"]
+# VM's simulated clock less its waits for the host, so not the wall clock's noise), the sum over
+# all letters, the speed-up over the first K, the makespan that list scheduling the first run's
+# letter times in queue order onto K machines gives (each letter to the machine free first, as
+# the workers claim: the figure without the host's noise), and the wall time of the batch.
+#   bench/fleet_batch.sh [--penscript BIN] [--letters 40] [--speed 100] [--machines "1 2 4"]
 # From the repository root; prints a Markdown table. When a worker fails or a letter is missing,
 # its folder of logs is kept and named.
 set -euo pipefail
-bin=build/release/penscript letters=40 speed=400 machines="1 2 4"
+bin=build/release/penscript letters=40 speed=100 machines="1 2 4"
 while [ $# -gt 0 ]; do
   case $1 in
   --penscript) bin=$2 ;;
