@@ -9,8 +9,10 @@ if(TARGET penscript AND TARGET penscript_fleet_test_backends)
   target_compile_definitions(fleet_batch_tests PRIVATE PENSCRIPT_BIN="$<TARGET_FILE:penscript>"
                              FLEET_BATCH_TMP="${CMAKE_CURRENT_BINARY_DIR}/fleet-batch")
   add_dependencies(fleet_batch_tests penscript)
-  # LABELS last: gtest_discover_tests (CMake 3.25) passes a list value on as separate words.
+  # One label, e2e-fleet: gtest_discover_tests (CMake 3.25) splits a list value such as
+  # "e2e;fleet" into words, which shifts the properties after it. ctest -L takes a regular
+  # expression, so both `ctest -L e2e` and `ctest -L fleet` select these tests.
   gtest_discover_tests(fleet_batch_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 300 ENVIRONMENT "${PENSCRIPT_TEST_TOOLS_ENV}"
-                                  LABELS "e2e;fleet")
+                       PROPERTIES LABELS e2e-fleet TIMEOUT 300
+                                  ENVIRONMENT "${PENSCRIPT_TEST_TOOLS_ENV}")
 endif()

@@ -6,5 +6,6 @@ if(TARGET penscript AND TARGET penscript_fleet)
   target_compile_definitions(queue_cli_tests PRIVATE PENSCRIPT_BIN="$<TARGET_FILE:penscript>"
                                                      QUEUE_CLI_TMP="${CMAKE_CURRENT_BINARY_DIR}/queue-cli")
   add_dependencies(queue_cli_tests penscript)
-  gtest_discover_tests(queue_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "e2e;fleet")
+  # e2e-fleet: one label that `ctest -L e2e` and `-L fleet` both select (fleet_batch.cmake).
+  gtest_discover_tests(queue_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e-fleet)
 endif()

@@ -7,5 +7,6 @@ if(TARGET penscript AND TARGET penscript_fleet)
   target_compile_definitions(worker_cli_tests PRIVATE PENSCRIPT_BIN="$<TARGET_FILE:penscript>"
                                                       WORKER_CLI_TMP="${CMAKE_CURRENT_BINARY_DIR}/worker-cli")
   add_dependencies(worker_cli_tests penscript)
-  gtest_discover_tests(worker_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "e2e;fleet" TIMEOUT 300)
+  # e2e-fleet: one label that `ctest -L e2e` and `-L fleet` both select (fleet_batch.cmake).
+  gtest_discover_tests(worker_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e-fleet TIMEOUT 300)
 endif()
