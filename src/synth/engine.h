@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ink/ink.h"
+#include "synth/cancel.h"
 
 namespace synth {
 
@@ -40,6 +41,9 @@ struct Options {
   // average writer. Ignored by the font engine.
   std::string writer;
   uint64_t writer_seed = 1;
+  // Work that may be stopped before it ends (synth/cancel.h): write_lines then throws Cancelled.
+  // Not part of the ink: a run that is not cancelled writes the same ink with or without it.
+  const CancelToken* cancel = nullptr;
 };
 
 class Engine {
@@ -51,7 +55,7 @@ class Engine {
   // Lines of one document, by one writer: the writer's style stays the same across the lines, while
   // no two lines (or repeated letters) are identical. Each line: baseline at y = 0, starting at x =
   // 0, millimetres, y down. Throws UnsupportedText before doing any work if a line has a character
-  // the engine cannot write.
+  // the engine cannot write; throws Cancelled when options.cancel says stop.
   virtual std::vector<ink::Ink> write_lines(const std::vector<std::string>& lines,
                                             const Options& options) = 0;
   // Changes whenever the files behind `style` change (a style post-trained again, a sample file

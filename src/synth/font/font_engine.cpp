@@ -119,6 +119,7 @@ std::vector<ink::Ink> FontEngine::write_lines_as(const WriterStyle& writer,
   std::vector<ink::Ink> out;
   out.reserve(lines.size());
   for (size_t i = 0; i < lines.size(); ++i) {
+    stop_if_cancelled(options.cancel);  // one look per line, the unit of this engine's work
     Rng rng(mix_seed({options.seed, static_cast<uint64_t>(writer.id), first_line + i}));
     ink::Ink ink = add_motion(layout_line(lines[i], writer, lo, rng), mo);
     // Rounding the corners can pull the first ink off x = 0; every line starts there.

@@ -83,6 +83,27 @@ TEST(FontEngine, SameSeedSameInkOtherSeedOtherInk) {
   EXPECT_EQ(a[0].text, "Hello there");
 }
 
+// Cancelling (synth/cancel.h) stops before the next line; a token not cancelled changes no ink.
+TEST(FontEngine, CancelStopsBetweenLinesAndOtherwiseChangesNothing) {
+  FontEngine engine;
+  const std::vector<std::string> lines = {"Hello there", "again", "and once more"};
+  synth::Options o = with_style("EMSAllure", 4);
+  const auto plain = engine.write_lines(lines, o);
+  synth::CancelToken never;
+  o.cancel = &never;
+  const auto watched = engine.write_lines(lines, o);
+  ASSERT_EQ(watched.size(), plain.size());
+  for (size_t i = 0; i < plain.size(); ++i) {
+    ASSERT_EQ(ink::point_count(watched[i]), ink::point_count(plain[i]));
+    EXPECT_EQ(watched[i].strokes.back().back().x, plain[i].strokes.back().back().x);
+  }
+  EXPECT_EQ(never.looks(), lines.size());
+  synth::CancelToken two_lines(2);
+  o.cancel = &two_lines;
+  EXPECT_THROW(engine.write_lines(lines, o), synth::Cancelled);
+  EXPECT_EQ(two_lines.looks(), 3u);
+}
+
 // Futural draws 'o' as one closed stroke: each stroke of "oooo" is one letter.
 std::vector<ink::Box> letter_boxes(const ink::Ink& ink) {
   std::vector<ink::Box> boxes;
