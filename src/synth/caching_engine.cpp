@@ -48,7 +48,9 @@ std::vector<ink::Ink> CachingEngine::write_lines(const std::vector<std::string>&
     std::lock_guard<std::mutex> lock(mu_);
     if (remembered(ink)) return ink;
   }
-  std::lock_guard<std::mutex> writing(write_mu_);
+  std::lock_guard<std::mutex> writing(options.cancel ? preview_mu_ : write_mu_);
+  // Superseded while it waited for its lane: nothing to write.
+  stop_if_cancelled(options.cancel);
   {
     // Written by the caller this one waited for?
     std::lock_guard<std::mutex> lock(mu_);

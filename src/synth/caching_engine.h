@@ -26,9 +26,13 @@ class CachingEngine : public Engine {
   std::string style_revision(const std::string& style) const override {
     return engine_->style_revision(style);
   }
-  // One caller at a time writes (the network already uses the cores); a remembered answer is a
-  // copy of the first, and is answered at once even while another caller's text is being written
-  // (a drawing dragged while a long preview is sampled does not wait for it).
+  // One caller at a time writes in each of two lanes (the network already uses the cores): work
+  // that can be cancelled (options.cancel set: a preview, which a newer preview supersedes) and
+  // work that cannot (a write job). So a preview never waits for a job's seconds of sampling, nor
+  // a job for a preview; both lanes share the one engine and its network (the engines write from
+  // several threads at once; nothing is loaded twice). A remembered answer is a copy of the first,
+  // and is answered at once even while another caller's text is being written (a drawing dragged
+  // while a long preview is sampled does not wait for it). A cancelled write keeps nothing.
   std::vector<ink::Ink> write_lines(const std::vector<std::string>& lines,
                                     const Options& options) override;
 
@@ -38,7 +42,8 @@ class CachingEngine : public Engine {
  private:
   std::unique_ptr<Engine> engine_;
   size_t capacity_;
-  std::mutex write_mu_;    // held while the engine writes: one text at a time
+  std::mutex write_mu_;    // held while the engine writes a job's text: one at a time
+  std::mutex preview_mu_;  // held while it writes cancellable work: one at a time
   mutable std::mutex mu_;  // the entries and counts only, never held while the engine writes
   // Most recently used first: (key, ink).
   std::list<std::pair<std::string, std::vector<ink::Ink>>> entries_;

@@ -171,5 +171,82 @@ TEST(CachingEngine, ARememberedAnswerDoesNotWaitForAnotherTextBeingWritten) {
   EXPECT_EQ(engine.hits(), 1u);
 }
 
+// Cancellable work (a preview) has its own lane: it is written while a job's text still is.
+TEST(CachingEngine, APreviewDoesNotWaitForAJobBeingWritten) {
+  int calls = 0;
+  auto gated = std::make_unique<GatedEngine>(&calls);
+  GatedEngine& gate = *gated;
+  CachingEngine engine(std::move(gated));
+  auto job =
+      std::async(std::launch::async, [&] { return engine.write_lines({"slow"}, Options{}); });
+  {
+    std::unique_lock<std::mutex> lock(gate.mu);
+    gate.changed.wait(lock, [&] { return gate.started; });
+  }
+  CancelToken token;
+  Options preview;
+  preview.cancel = &token;
+  auto shown =
+      std::async(std::launch::async, [&] { return engine.write_lines({"typed"}, preview); });
+  // Generous: the preview's own writing is instant; without its lane it would wait for ever.
+  const std::future_status preview_done = shown.wait_for(std::chrono::seconds(20));
+  const std::future_status job_done = job.wait_for(std::chrono::seconds(0));
+  {
+    std::lock_guard<std::mutex> lock(gate.mu);
+    gate.released = true;
+  }
+  gate.changed.notify_all();
+  EXPECT_EQ(preview_done, std::future_status::ready);
+  EXPECT_EQ(job_done, std::future_status::timeout);  // the job was still being written
+  EXPECT_EQ(shown.get()[0].text, "typed");
+  EXPECT_EQ(job.get()[0].text, "slow");
+}
+
+TEST(CachingEngine, ACancelledWriteIsNotWrittenNorRemembered) {
+  int calls = 0;
+  CachingEngine engine(std::make_unique<CountingEngine>(&calls));
+  CancelToken token;
+  token.cancel();
+  Options o;
+  o.cancel = &token;
+  EXPECT_THROW(engine.write_lines({"hello"}, o), Cancelled);
+  EXPECT_EQ(calls, 0);
+  // The same text and options otherwise: the token is no part of the key, and nothing was kept.
+  engine.write_lines({"hello"}, Options{});
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(engine.hits(), 0u);
+  CancelToken fresh;
+  o.cancel = &fresh;
+  engine.write_lines({"hello"}, o);
+  EXPECT_EQ(engine.hits(), 1u);
+}
+
+// A preview superseded while it waited behind the previous preview does not write at all.
+TEST(CachingEngine, APreviewCancelledWhileWaitingForItsLaneWritesNothing) {
+  int calls = 0;
+  auto gated = std::make_unique<GatedEngine>(&calls);
+  GatedEngine& gate = *gated;
+  CachingEngine engine(std::move(gated));
+  CancelToken first, second;
+  Options o1, o2;
+  o1.cancel = &first;
+  o2.cancel = &second;
+  auto running = std::async(std::launch::async, [&] { return engine.write_lines({"slow"}, o1); });
+  {
+    std::unique_lock<std::mutex> lock(gate.mu);
+    gate.changed.wait(lock, [&] { return gate.started; });
+  }
+  auto waiting = std::async(std::launch::async, [&] { return engine.write_lines({"next"}, o2); });
+  second.cancel();
+  {
+    std::lock_guard<std::mutex> lock(gate.mu);
+    gate.released = true;
+  }
+  gate.changed.notify_all();
+  EXPECT_EQ(running.get()[0].text, "slow");
+  EXPECT_THROW(waiting.get(), Cancelled);
+  EXPECT_EQ(calls, 1);
+}
+
 }  // namespace
 }  // namespace synth
