@@ -72,7 +72,7 @@ class RnnEngine : public Engine {
     so.bias = options.bias;
     so.temperature = options.temperature;
     so.seed = options.seed;
-
+    so.cancel = options.cancel;
     so.threads = threads_;
 
     // Blank lines need no network; the others are one batch over the threads.

@@ -234,6 +234,7 @@ struct Sampler::Impl {
     VectorXf pi(m);
     if (priming) {
       for (const auto& o : priming->line.offsets) {
+        stop_if_cancelled(options.cancel);
         step(l, nullptr, nullptr);
         const auto n = normalised(o);
         for (int d = 0; d < 3; ++d) l.s(d) = n[size_t(d)];
@@ -258,6 +259,7 @@ struct Sampler::Impl {
       bool passed = false;
       int focus = 0;
       float end_share = 0;
+      stop_if_cancelled(options.cancel);
       step(l, &passed, &focus, &end_share);
       const auto n = draw(l.y, sampling_bias, options.temperature, rng, pi);
       for (int d = 0; d < 3; ++d) l.s(d) = n[size_t(d)];

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "synth/cancel.h"
 #include "synth/rnn/dataset.h"
 #include "synth/rnn/model_file.h"
 #include "synth/rnn/network_shape.h"
@@ -39,6 +40,9 @@ struct SampleOptions {
   // a fitted one (adapt's style method), a random writer (random_writer()), or empty: zero, the
   // average writer. A network without style inputs takes only the empty one.
   std::vector<float> style;
+  // Looked at once per sampling step of every line (priming steps included): when it says stop,
+  // sample() throws synth::Cancelled once every thread has seen it, within a step each.
+  const CancelToken* cancel = nullptr;
 };
 
 // A plausible writer that never was: each dimension drawn from the normal distribution of the
