@@ -13,7 +13,8 @@ target_link_libraries(penscript_server_base PUBLIC SQLite::SQLite3 penscript_mac
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/session.cpp)
   add_library(penscript_server server.cpp request_policy.cpp http_json.cpp session.cpp job_plan.cpp
                               job_worker.cpp machine_control.cpp z_fit_api.cpp drawing_library.cpp
-                              drawing_pages.cpp styles.cpp adapt_job.cpp)
+                              drawing_pages.cpp styles.cpp adapt_job.cpp
+                              preview_supersession.cpp)
   target_link_libraries(penscript_server PUBLIC penscript_server_base PkgConfig::HTTPLIB
                         nlohmann_json::nlohmann_json penscript_link penscript_vm penscript_text
                         penscript_synth penscript_plot penscript_journal penscript_pipeline
@@ -35,6 +36,10 @@ if(BUILD_TESTING)
                    tests/deadline_stream_test.cpp LIBS penscript_server)
     penscript_test(server_drawing_tests SOURCES tests/drawing_api_test.cpp LIBS penscript_server)
     penscript_test(server_styles_api_tests SOURCES tests/styles_api_test.cpp LIBS penscript_server)
+    if(TARGET penscript_rnn)  # supersession is tested on the network's seconds of sampling
+      penscript_test(server_preview_tests SOURCES tests/preview_supersede_test.cpp
+                     LIBS penscript_server)
+    endif()
     # Whether the server must offer the network: a build with it that does not is a failure.
     if(TARGET penscript_rnn)
       target_compile_definitions(server_styles_api_tests PRIVATE PENSCRIPT_TEST_HAS_RNN=1)

@@ -17,7 +17,8 @@ bool blank(const std::string& text) {
 }  // namespace
 
 WritePlan plan_write(const json& body, const machine::Profile& p, const EngineByName& engine_named,
-                     DrawingLibrary& drawings, size_t max_text_chars) {
+                     DrawingLibrary& drawings, size_t max_text_chars,
+                     const synth::CancelToken* cancel) {
   const std::string text = text_field(body, "text", "");
   if (utf8_length(text) > max_text_chars) {
     throw ApiError(413, "the text has " + std::to_string(utf8_length(text)) +
@@ -35,6 +36,7 @@ WritePlan plan_write(const json& body, const machine::Profile& p, const EngineBy
   so.bias = number(body, "bias", 0.75, 0, 10);
   so.seed = static_cast<uint64_t>(number(body, "seed", 1, 0, 4e9));
   so.style = text_field(body, "style", "");
+  so.cancel = cancel;
   pipeline::PageOptions po;
   po.page = text_field(body, "page", "A5");
   po.margin_mm = number(body, "margin", 12, 0, 200);
@@ -60,6 +62,8 @@ WritePlan plan_write(const json& body, const machine::Profile& p, const EngineBy
     pipeline::TextPages written;
     try {
       written = pipeline::write_text_pages(text, *engine, so, po, p);
+    } catch (const synth::Cancelled&) {
+      throw;  // not a fault of the request: the caller answers it
     } catch (const std::exception& e) {
       throw ApiError(400, e.what());  // empty text, characters the engine cannot write
     }

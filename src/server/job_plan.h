@@ -32,10 +32,11 @@ struct WritePlan {
 using EngineByName = std::function<synth::Engine&(const std::string& name)>;
 
 // Throws ApiError: 413 for a text over `max_text_chars`, 400 for a field it refuses, text the
-// engine cannot write or a page outside the machine's travel.
+// engine cannot write or a page outside the machine's travel; synth::Cancelled when `cancel`
+// (may be null) stops the handwriting before it is written (a superseded preview).
 WritePlan plan_write(const nlohmann::json& body, const machine::Profile& profile,
                      const EngineByName& engine_named, DrawingLibrary& drawings,
-                     size_t max_text_chars);
+                     size_t max_text_chars, const synth::CancelToken* cancel = nullptr);
 
 // What of a write request is kept (the store's job and the journal): the fields plan_write()
 // reads, after it accepted them, and nothing else a client sent along.

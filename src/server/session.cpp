@@ -117,14 +117,14 @@ void Session::Impl::publish_job() {  // mu held
   hub.publish("job", job.dump());
 }
 
-// Idle: ask STATUS now and then so the UI sees the pen move and the machine's state.
-WritePlan Session::Impl::plan(const json& request) {
+WritePlan Session::Impl::plan(const json& request, const synth::CancelToken* stop) {
   return plan_write(
       request, profile_copy(),
       [this](const std::string& name) -> synth::Engine& { return engine_named(name); }, drawings,
-      options.max_text_chars);
+      options.max_text_chars, stop);
 }
 
+// Idle: ask STATUS now and then so the UI sees the pen move and the machine's state.
 void Session::Impl::poll_loop() {
   std::unique_lock<std::mutex> lock(mu);
   std::string last;
@@ -192,7 +192,21 @@ json Session::engines() {
           {"styles", impl_->store.styles()}};
 }
 json Session::preview(const json& request) {
-  WritePlan plan = impl_->plan(request);
+  // Numbered by the page (web/app.js); a newer preview of the same page cancels this one.
+  const std::string page = text_field(request, "preview_page", "");
+  if (page.size() > 64) throw ApiError(400, "preview_page is at most 64 characters");
+  const auto seq = static_cast<uint64_t>(number(request, "preview_seq", 0, 0, 9e15));
+  const std::shared_ptr<synth::CancelToken> token = impl_->previews.begin(page, seq);
+  const ApiError superseded(409, "superseded by a newer preview");
+  if (!token) throw superseded;
+  WritePlan plan;
+  try {
+    plan = impl_->plan(request, token.get());
+  } catch (const synth::Cancelled&) {
+    throw superseded;
+  }
+  // Finished, but a newer one started meanwhile: its picture is the one to show.
+  if (token->cancelled()) throw superseded;
   json pages = json::array();
   size_t moves = 0;
   double pen_down = 0, estimate = 0;

@@ -22,6 +22,7 @@
 #include "link/streamer.h"
 #include "machine/profile.h"
 #include "pipeline/page_job.h"
+#include "preview_supersession.h"
 #include "server_options.h"
 #include "session.h"
 #include "store.h"
@@ -44,6 +45,8 @@ struct Session::Impl {
   // sample the network again for the same text (synth/caching_engine.h).
   std::mutex engines_mu;
   std::map<std::string, std::unique_ptr<synth::CachingEngine>> engines;
+  // A page's newer preview cancels its older one still sampling (preview_supersession.h).
+  PreviewSupersession previews;
 
   std::mutex mu;  // the profile, the connection and everything about the current job
   machine::Profile profile;
@@ -75,9 +78,8 @@ struct Session::Impl {
   void require_idle_connection();  // mu held
   void publish_job();              // mu held
   void poll_loop();
-  WritePlan plan(
-      const nlohmann::json& request);  // throws ApiError (job_plan.h)  // idle: asks STATUS now and
-                                       // then so the UI sees the pen and the state
+  // Throws ApiError, synth::Cancelled (job_plan.h).
+  WritePlan plan(const nlohmann::json& request, const synth::CancelToken* stop = nullptr);
 
   // machine_control.cpp
   void disconnect();                           // mu held, no worker
