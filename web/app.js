@@ -70,11 +70,14 @@ function writeRequest() {
 
 let previewPages = [];
 let previewSeq = 0;  // answers can arrive out of order; only the newest request's is shown
+// This page's previews are numbered (preview_page, preview_seq): the server stops writing an
+// older one when a newer one starts, and answers it 409 (docs/web.md, Security: previews).
+const previewPage = Math.random().toString(36).slice(2) + Date.now().toString(36);
 async function preview() {
   message('Generating the preview…');
   const seq = ++previewSeq;
   try {
-    const r = await api('preview', writeRequest());
+    const r = await api('preview', {...writeRequest(), preview_page: previewPage, preview_seq: seq});
     if (seq !== previewSeq) return true;
     previewPages = r.pages;
     const box = $('#preview');
@@ -95,6 +98,8 @@ async function preview() {
     message('');
     return true;
   } catch (e) {
+    // A newer preview is on its way (a superseded one answers 409): its answer speaks, not this.
+    if (seq !== previewSeq) return true;
     message(e.message, true);
     Drawings.onPreviewError(e.message);
     return false;

@@ -55,3 +55,47 @@ test('write on the virtual machine from the browser', { timeout: 240000 }, async
     child.kill('SIGTERM');
   }
 });
+
+// A preview asked for while a long one is still sampled supersedes it: the server answers the long
+// one 409 (docs/web.md, Security: previews) and the page shows the newer picture, never that 409.
+test('a superseded preview is ignored without an error', { timeout: 240000 }, async (t) => {
+  if (!canRun(t)) return;
+  const { child, startUrl } = await startServer({ prefix: 'penscript-ui-supersede-' });
+  const browser = await launchBrowser();
+  try {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 860 } });
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    const statuses = [];
+    page.on('response', (r) => { if (r.url().endsWith('/api/preview')) statuses.push(r.status()); });
+    await page.goto(startUrl);
+    await page.waitForFunction(() => /line\(s\)/.test(document.querySelector('#preview-info').textContent),
+                               null, { timeout: 120000 });
+    // Every message the page shows as an error from here on.
+    await page.evaluate(() => {
+      window.shownErrors = [];
+      const msg = document.querySelector('#write-msg');
+      new MutationObserver(() => {
+        if (msg.classList.contains('error')) window.shownErrors.push(msg.textContent);
+      }).observe(msg, { attributes: true, childList: true, characterData: true, subtree: true });
+    });
+    const long = Array.from({ length: 30 }, (_, i) => `Line ${i + 1} of a long letter to write.`).join('\n');
+    await page.fill('#text', long);
+    await page.click('#btn-preview');
+    await page.fill('#text', 'Short.');
+    await page.click('#btn-preview');
+    await page.waitForFunction(() => /, 1 line\(s\)/.test(document.querySelector('#preview-info').textContent),
+                               null, { timeout: 120000 });
+    // The long preview's answer, whenever it comes, is the 409.
+    const deadline = Date.now() + 60000;
+    while (!statuses.includes(409) && Date.now() < deadline) await new Promise((r) => setTimeout(r, 200));
+    assert.ok(statuses.includes(409), `the long preview was superseded (statuses ${statuses})`);
+    assert.deepEqual(await page.evaluate(() => window.shownErrors), [], 'no error shown');
+    assert.equal(await page.evaluate(() => document.querySelector('#write-msg').classList.contains('error')), false,
+                 'the message is not an error');
+    assert.deepEqual(errors, [], 'no script errors on the page');
+  } finally {
+    await browser.close();
+    child.kill('SIGTERM');
+  }
+});
