@@ -43,6 +43,27 @@ TEST(RnnEngine, WritesLinesOnTheBaselineFromZero) {
   EXPECT_EQ(again[2].strokes[0][0].x, lines[2].strokes[0][0].x);
 }
 
+// Options::cancel reaches the sampler: a cancelled write throws, one not cancelled writes the
+// same ink as without a token.
+TEST(RnnEngine, CancelReachesTheSamplerAndOtherwiseChangesNoInk) {
+  auto engine = make_rnn_engine(tiny_model_path(), 2);
+  Options o;
+  o.style = "none";
+  const auto plain = engine->write_lines({"abc", "cab"}, o);
+  CancelToken never;
+  o.cancel = &never;
+  const auto watched = engine->write_lines({"abc", "cab"}, o);
+  EXPECT_GT(never.looks(), 0u);
+  for (size_t i = 0; i < plain.size(); ++i) {
+    ASSERT_EQ(ink::point_count(watched[i]), ink::point_count(plain[i])) << i;
+    EXPECT_EQ(watched[i].strokes.back().back().x, plain[i].strokes.back().back().x) << i;
+  }
+  CancelToken cancelled;
+  cancelled.cancel();
+  o.cancel = &cancelled;
+  EXPECT_THROW(engine->write_lines({"abc", "cab"}, o), Cancelled);
+}
+
 // --temperature reaches the sampler: the same seed with less noise writes other ink.
 TEST(RnnEngine, TemperatureChangesTheInkOfOneSeed) {
   auto engine = make_rnn_engine(tiny_model_path(), 1);
