@@ -122,3 +122,6 @@ penscript_security_test(security_requests requests.test.mjs 180)
 penscript_security_test(security_starvation starvation.test.mjs 180)
 penscript_security_test(security_trickle trickle.test.mjs 180)
 penscript_security_test(security_cross_site cross_site.test.mjs 240)
+if(TARGET penscript_rnn)  # the network's long previews
+  penscript_security_test(security_previews previews.test.mjs 600)
+endif()
