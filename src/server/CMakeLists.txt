@@ -38,7 +38,7 @@ if(BUILD_TESTING)
     penscript_test(server_styles_api_tests SOURCES tests/styles_api_test.cpp LIBS penscript_server)
     if(TARGET penscript_rnn)  # supersession is tested on the network's seconds of sampling
       penscript_test(server_preview_tests SOURCES tests/preview_supersede_test.cpp
-                     LIBS penscript_server)
+                     tests/preview_supersession_test.cpp LIBS penscript_server)
     endif()
     # Whether the server must offer the network: a build with it that does not is a failure.
     if(TARGET penscript_rnn)
