@@ -1,19 +1,60 @@
-// What the server's API tests share: JSON requests to a running server that check the status they
-// expect, waiting for the machine to be idle, and a line of strokes as the browser sends them.
-// A fixture inherits ApiCalls and says which port its server listens on.
+// What the server's API tests share: a suite's server on a free port with a database of its own,
+// JSON requests to it that check the status they expect, waiting for the machine to be idle, and
+// a line of strokes as the browser sends them. A fixture inherits ApiCalls and says which port its
+// server listens on.
 #pragma once
 #include <gtest/gtest.h>
 #include <httplib.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 
+#include "server/server.h"
 #include "test_token.h"
 
 namespace server::test {
+
+// A suite's server: the options' port, token and database are its own (the database
+// /tmp/penscript-NAME-PID.db, removed when it stops); the virtual machine at 400x unless the
+// options say otherwise.
+inline ServerOptions suite_options() {
+  ServerOptions o;
+  o.vm_speed = 400;
+  return o;
+}
+
+class TestServer {
+ public:
+  TestServer(const std::string& name, ServerOptions o)
+      : database_("/tmp/penscript-" + name + "-" + std::to_string(::getpid()) + ".db") {
+    remove_database();
+    o.port = 0;
+    o.token = kToken;
+    o.database = database_;
+    server_ = std::make_unique<Server>(o);
+    port_ = server_->start();
+  }
+  ~TestServer() {
+    server_.reset();
+    remove_database();
+  }
+  int port() const { return port_; }
+  const std::string& database() const { return database_; }
+
+ private:
+  void remove_database() const {
+    for (const char* ext : {"", "-wal", "-shm"}) std::remove((database_ + ext).c_str());
+  }
+  std::string database_;
+  std::unique_ptr<Server> server_;
+  int port_ = 0;
+};
 
 class ApiCalls {
  protected:

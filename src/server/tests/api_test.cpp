@@ -19,32 +19,17 @@ using nlohmann::json;
 class ApiTest : public ::testing::Test, protected server::test::ApiCalls {
  protected:
   static void SetUpTestSuite() {
-    db_path_ = "/tmp/penscript-api-test-" + std::to_string(getpid()) + ".db";
-    std::remove(db_path_.c_str());
-    server::ServerOptions o;
-    o.port = 0;
-    o.token = server::test::kToken;
-    o.vm_speed = 400;
-    o.database = db_path_;
+    server::ServerOptions o = server::test::suite_options();
     o.max_text_chars = 200;
     o.max_body_bytes = 64 * 1024;
-    server_ = new server::Server(o);
-    port_ = server_->start();
+    server_ = std::make_unique<server::test::TestServer>("api-test", o);
   }
-  static void TearDownTestSuite() {
-    delete server_;
-    std::remove(db_path_.c_str());
-  }
+  static void TearDownTestSuite() { server_.reset(); }
 
-  int api_port() const override { return port_; }
+  int api_port() const override { return server_->port(); }
 
-  static server::Server* server_;
-  static int port_;
-  static std::string db_path_;
+  inline static std::unique_ptr<server::test::TestServer> server_;
 };
-server::Server* ApiTest::server_ = nullptr;
-int ApiTest::port_ = 0;
-std::string ApiTest::db_path_;
 
 TEST_F(ApiTest, StatusSaysTheVirtualMachineIsConnected) {
   json s = get("/api/status");
@@ -63,7 +48,7 @@ TEST_F(ApiTest, EnginesListTheDefault) {
 
 TEST_F(ApiTest, StylesListTheStoredSamples) {
   {
-    server::Store store(db_path_);
+    server::Store store(server_->database());
     store.add_sample("mine", "hello", "{}");
   }
   json s = get("/api/styles");
@@ -116,7 +101,7 @@ TEST_F(ApiTest, WriteReachesEveryMoveAndTheStoreSaysDone) {
   json s = wait_idle();
   EXPECT_EQ(s["job"]["state"], "done") << s.dump();
   EXPECT_EQ(s["job"]["moves_done"], s["job"]["moves_total"]);
-  server::Store store(db_path_);
+  server::Store store(server_->database());
   auto rec = store.job(id);
   ASSERT_TRUE(rec);
   EXPECT_EQ(rec->state, "done");

@@ -32,22 +32,13 @@ const char* kLineSvg = R"(<svg xmlns="http://www.w3.org/2000/svg" width="20mm" h
 class DrawingApiTest : public ::testing::Test, protected server::test::ApiCalls {
  protected:
   static void SetUpTestSuite() {
-    db_path_ = "/tmp/penscript-drawing-api-test-" + std::to_string(getpid()) + ".db";
-    std::remove(db_path_.c_str());
-    server::ServerOptions o;
-    o.port = 0;
-    o.token = server::test::kToken;
-    o.vm_speed = 400;
-    o.database = db_path_;
+    server::ServerOptions o = server::test::suite_options();
     o.max_body_bytes = 64 * 1024;
     o.max_drawing_bytes = 32 * 1024;
-    server_ = new server::Server(o);
-    port_ = server_->start();
+    server_ = std::make_unique<server::test::TestServer>("drawing-api-test", o);
   }
-  static void TearDownTestSuite() {
-    delete server_;
-    std::remove(db_path_.c_str());
-  }
+  static void TearDownTestSuite() { server_.reset(); }
+
   void SetUp() override {
     const json list = get("/api/drawings");
     for (const json& d : list["drawings"]) {
@@ -55,7 +46,7 @@ class DrawingApiTest : public ::testing::Test, protected server::test::ApiCalls 
     }
   }
 
-  int api_port() const override { return port_; }
+  int api_port() const override { return server_->port(); }
   json upload(const std::string& name, const std::string& content, int expect = 200,
               json extra = json::object()) {
     extra["name"] = name;
@@ -64,13 +55,8 @@ class DrawingApiTest : public ::testing::Test, protected server::test::ApiCalls 
   }
   size_t stored() { return get("/api/drawings")["drawings"].size(); }
 
-  static server::Server* server_;
-  static int port_;
-  static std::string db_path_;
+  inline static std::unique_ptr<server::test::TestServer> server_;
 };
-server::Server* DrawingApiTest::server_ = nullptr;
-int DrawingApiTest::port_ = 0;
-std::string DrawingApiTest::db_path_;
 
 // The preview's page SVG: every path's points, in page mm.
 std::vector<std::vector<std::pair<double, double>>> svg_paths(const std::string& svg) {
@@ -278,7 +264,7 @@ TEST_F(DrawingApiTest, TheVirtualMachineDrawsTheDrawingWhereItWasPlaced) {
   const double y = s["position"]["y"].get<double>() - s["page_origin"][1].get<double>();
   EXPECT_NEAR(y, 60, 0.05) << s.dump();
   EXPECT_TRUE(std::abs(x - 40) < 0.05 || std::abs(x - 70) < 0.05) << x;
-  server::Store store(db_path_);
+  server::Store store(server_->database());
   auto rec = store.job(w["job_id"]);
   ASSERT_TRUE(rec);
   EXPECT_EQ(rec->state, "done");

@@ -12,8 +12,8 @@
 #include <string>
 #include <thread>
 
+#include "api_calls.h"
 #include "server/server.h"
-#include "test_token.h"
 
 namespace {
 
@@ -28,23 +28,13 @@ struct Answer {
 class PreviewSupersedeTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    db_path_ = "/tmp/penscript-preview-test-" + std::to_string(getpid()) + ".db";
-    std::remove(db_path_.c_str());
-    server::ServerOptions o;
-    o.port = 0;
-    o.token = server::test::kToken;
-    o.vm_speed = 400;
-    o.database = db_path_;
-    server_ = new server::Server(o);
-    port_ = server_->start();
+    server::ServerOptions o = server::test::suite_options();
+    server_ = std::make_unique<server::test::TestServer>("preview-test", o);
   }
-  static void TearDownTestSuite() {
-    delete server_;
-    std::remove(db_path_.c_str());
-  }
+  static void TearDownTestSuite() { server_.reset(); }
 
   Answer post(const std::string& path, const json& body) {
-    httplib::Client c("127.0.0.1", port_);
+    httplib::Client c("127.0.0.1", server_->port());
     server::test::authorize(c);
     c.set_read_timeout(300, 0);
     httplib::Result r = c.Post(path, body.dump(), "application/json");
@@ -71,13 +61,8 @@ class PreviewSupersedeTest : public ::testing::Test {
   }
 
   std::atomic<int> answered_{0};
-  static server::Server* server_;
-  static int port_;
-  static std::string db_path_;
+  inline static std::unique_ptr<server::test::TestServer> server_;
 };
-server::Server* PreviewSupersedeTest::server_ = nullptr;
-int PreviewSupersedeTest::port_ = 0;
-std::string PreviewSupersedeTest::db_path_;
 
 TEST_F(PreviewSupersedeTest, ANewerPreviewOfThePageSupersedesTheLongOne) {
   std::future<Answer> long_one = post_async("/api/preview", preview(long_text(30), "page-a", 1));
@@ -107,7 +92,7 @@ TEST_F(PreviewSupersedeTest, APreviewIsNotHeldBehindAWritesSampling) {
   EXPECT_EQ(written.status, 200) << written.body.dump();
   EXPECT_LT(shown.order, written.order);
   // Stop the job on the virtual machine, so the server ends at once.
-  httplib::Client c("127.0.0.1", port_);
+  httplib::Client c("127.0.0.1", server_->port());
   server::test::authorize(c);
   c.Post("/api/job/stop", "{}", "application/json");
 }

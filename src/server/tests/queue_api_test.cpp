@@ -24,23 +24,14 @@ const char* const kCard = "Dear {{first}},\nthank you.\n";
 class QueueApiTest : public ::testing::Test, protected server::test::ApiCalls {
  protected:
   static void SetUpTestSuite() {
-    const std::string base = "/tmp/penscript-queue-api-test-" + std::to_string(getpid());
-    db_path_ = base + ".db";
-    queue_path_ = base + "-queue.db";
-    std::remove(db_path_.c_str());
+    queue_path_ = "/tmp/penscript-queue-api-test-" + std::to_string(getpid()) + "-queue.db";
     std::remove(queue_path_.c_str());
-    server::ServerOptions o;
-    o.port = 0;
-    o.token = server::test::kToken;
-    o.vm_speed = 400;
-    o.database = db_path_;
+    server::ServerOptions o = server::test::suite_options();
     o.queue_url = "sqlite:" + queue_path_;
-    server_ = new server::Server(o);
-    port_ = server_->start();
+    server_ = std::make_unique<server::test::TestServer>("queue-api-test", o);
   }
   static void TearDownTestSuite() {
-    delete server_;
-    std::remove(db_path_.c_str());
+    server_.reset();
     std::remove(queue_path_.c_str());
   }
 
@@ -48,7 +39,7 @@ class QueueApiTest : public ::testing::Test, protected server::test::ApiCalls {
     return fleet::open_queue("sqlite:" + queue_path_);
   }
 
-  int api_port() const override { return port_; }
+  int api_port() const override { return server_->port(); }
   json merge_body(const std::string& csv) {
     return {{"template", kCard},   {"csv", csv},       {"csv_name", "guests.csv"},
             {"format", "card-a6"}, {"engine", "font"}, {"seed", 7}};
@@ -64,13 +55,9 @@ class QueueApiTest : public ::testing::Test, protected server::test::ApiCalls {
     return nullptr;
   }
 
-  static server::Server* server_;
-  static int port_;
-  static std::string db_path_, queue_path_;
+  inline static std::unique_ptr<server::test::TestServer> server_;
+  inline static std::string queue_path_;
 };
-server::Server* QueueApiTest::server_ = nullptr;
-int QueueApiTest::port_ = 0;
-std::string QueueApiTest::db_path_, QueueApiTest::queue_path_;
 
 TEST_F(QueueApiTest, ListHasJobsMachinesAndTheMergeFormats) {
   const json l = get("/api/queue");
@@ -172,13 +159,13 @@ TEST_F(QueueApiTest, PauseShowsInTheListAndUnpauseUndoesIt) {
 TEST_F(QueueApiTest, CrossOriginAndTokenlessRequestsAreRefusedAndAddNothing) {
   const size_t before = queue()->jobs().size();
   const std::string body = merge_body("first\nAda\n").dump();
-  httplib::Client evil("127.0.0.1", port_);
+  httplib::Client evil("127.0.0.1", server_->port());
   server::test::authorize(evil);
   auto r =
       evil.Post("/api/queue/merge", {{"Origin", "http://evil.example"}}, body, "application/json");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 403);
-  httplib::Client anonymous("127.0.0.1", port_);
+  httplib::Client anonymous("127.0.0.1", server_->port());
   r = anonymous.Post("/api/queue/merge", body, "application/json");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 401);

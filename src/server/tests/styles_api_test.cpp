@@ -20,22 +20,12 @@ using server::test::strokes_for;
 class StylesApiTest : public ::testing::Test, protected server::test::ApiCalls {
  protected:
   static void SetUpTestSuite() {
-    db_path_ = "/tmp/penscript-styles-api-test-" + std::to_string(getpid()) + ".db";
-    std::remove(db_path_.c_str());
-    server::ServerOptions o;
-    o.port = 0;
-    o.token = server::test::kToken;
-    o.vm_speed = 400;
-    o.database = db_path_;
-    server_ = new server::Server(o);
-    port_ = server_->start();
+    server::ServerOptions o = server::test::suite_options();
+    server_ = std::make_unique<server::test::TestServer>("styles-api-test", o);
   }
-  static void TearDownTestSuite() {
-    delete server_;
-    std::remove(db_path_.c_str());
-  }
+  static void TearDownTestSuite() { server_.reset(); }
 
-  int api_port() const override { return port_; }
+  int api_port() const override { return server_->port(); }
 
   // The style's entry in GET /api/styles, or null.
   json style_entry(const std::string& name) {
@@ -45,13 +35,8 @@ class StylesApiTest : public ::testing::Test, protected server::test::ApiCalls {
     return nullptr;
   }
 
-  static server::Server* server_;
-  static int port_;
-  static std::string db_path_;
+  inline static std::unique_ptr<server::test::TestServer> server_;
 };
-server::Server* StylesApiTest::server_ = nullptr;
-int StylesApiTest::port_ = 0;
-std::string StylesApiTest::db_path_;
 
 TEST_F(StylesApiTest, CaptureStoreListExportImportRoundTrip) {
   const std::string text = "Pack my box with five dozen liquor jugs!";
@@ -72,7 +57,7 @@ TEST_F(StylesApiTest, CaptureStoreListExportImportRoundTrip) {
   EXPECT_EQ(listed["samples"][0]["ink"]["strokes"].size(), 8u);  // eight words, eight pen lifts
   EXPECT_EQ(listed["samples"][0]["ink"]["text"], text);
 
-  httplib::Client c("127.0.0.1", port_);
+  httplib::Client c("127.0.0.1", server_->port());
   server::test::authorize(c);
   auto exported = c.Get("/api/samples/export?style=ada");
   ASSERT_TRUE(exported);
