@@ -5,6 +5,8 @@ foreach(sub legibility rnn style humanlike)
     add_subdirectory(${sub})
   endif()
 endforeach()
+# style_bench reuses bench/humanlike's features, so its targets come once both directories are read.
+include(style/targets.cmake OPTIONAL)
 
 # Streaming under injected faults (issue 10): the link and the VM only, for the fault tests too.
 if(TARGET penscript_vm AND TARGET penscript_link)
