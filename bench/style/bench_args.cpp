@@ -8,9 +8,10 @@ namespace {
 
 const char* kUsage =
     "usage: style_bench --corpus DIR [--split valid|test] [--model FILE] [--baseline FILE] "
-    "[--writers N] [--sizes 5,10,20] [--eval N] [--threads N] [--out DIR] "
+    "[--writers N] [--only ID,ID] [--sizes 5,10,20] [--eval N] [--threads N] [--out DIR] "
     "[--figure FILE.svg] [--no-ocr] [--no-post-train] [--train output|top|all] [--steps N] "
-    "[--lr X] [--l2-sp X] [--rehearsal N] [--patience N] [--style-steps N] [--style-lr X] "
+    "[--lr X] [--l2-sp X] [--rehearsal N] [--patience N] [--max-seconds S] [--style-steps N] "
+    "[--style-lr X] "
     "[--style-patience N]";
 
 std::vector<size_t> parse_list(const std::string& s) {
@@ -44,6 +45,8 @@ BenchArgs parse_args(int argc, char** argv) {
       b.writers = std::stoul(next());
     else if (a == "--sizes")
       b.sizes = parse_list(next());
+    else if (a == "--only")
+      b.only = parse_list(next());
     else if (a == "--eval")
       b.eval = std::stoul(next());
     else if (a == "--threads")
@@ -68,6 +71,8 @@ BenchArgs parse_args(int argc, char** argv) {
       b.tuning.rehearsal = std::stoul(next());
     else if (a == "--patience")
       b.tuning.patience = std::stoi(next());
+    else if (a == "--max-seconds")
+      b.tuning.max_seconds = std::stod(next());
     else if (a == "--style-steps")
       b.style_steps = std::stoi(next());
     else if (a == "--style-lr")

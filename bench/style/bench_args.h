@@ -17,6 +17,9 @@ struct BenchArgs {
   // different sizes measure against the same lines; the samples are the first lines.
   size_t writers = 3, eval = 8;
   std::vector<size_t> sizes = {5, 10, 20};
+  // These writers (of the split's candidates) instead of --writers' choice by kind: to run one
+  // writer per process side by side, each measuring what one run would.
+  std::vector<size_t> only;
   int threads = 1;  // the wall time is on one core
   bool ocr = true;
   bool post_train = true;

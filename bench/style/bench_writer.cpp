@@ -1,8 +1,10 @@
 #include "bench_writer.h"
 
 #include <algorithm>
+#include <ctime>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "ink/ink_json.h"
@@ -68,9 +70,9 @@ void bench_writer(BenchContext& ctx, const Writer& writer, Figure& figure) {
     return engine.write_lines(texts, so);
   };
   const auto base_lines = write(*ctx.engine, "none");
-  ctx.results.add(id, "pretrained", 0, base_lines, own, -1, "");
+  ctx.results.add(id, "pretrained", 0, base_lines, own, {}, "");
   if (ctx.baseline)
-    ctx.results.add(id, "before-style: pretrained", 0, write(*ctx.baseline, "none"), own, -1, "");
+    ctx.results.add(id, "before-style: pretrained", 0, write(*ctx.baseline, "none"), own, {}, "");
   const bool styled = ctx.model.header.value("style", 0) > 0;
   const std::string train_name = "post-trained (" + trainable_name(a.tuning.trainable) + ")";
   size_t figure_n = 0;
@@ -79,24 +81,29 @@ void bench_writer(BenchContext& ctx, const Writer& writer, Figure& figure) {
   for (size_t n : a.sizes) {
     if (n > pool.size()) {
       std::cout << "| " << id << " | " << n << " | (only " << pool.size()
-                << " lines besides the reference) | | | | | |\n";
+                << " lines besides the reference) | | | | | | |\n";
       continue;
     }
     ctx.results.also_at(id, n);
     const auto samples = samples_of(Records(pool.begin(), pool.begin() + std::ptrdiff_t(n)), tag);
+    std::map<std::string, Timing> times;
     auto adapt = [&](synth::rnn::AdaptOptions ao, const std::string& model,
                      const std::string& what) {
       ao.model_path = model;
       ao.style = "bench-" + tag + "-" + std::to_string(n) + "-" + what;
       ao.output = a.out + "/" + ao.style + ".psstyle";
       ao.threads = a.threads;
-      return synth::rnn::adapt_style(ao, samples);
+      const std::clock_t cpu = std::clock();
+      synth::rnn::AdaptResult r = synth::rnn::adapt_style(ao, samples);
+      times[what] = {r.seconds, double(std::clock() - cpu) / CLOCKS_PER_SEC};
+      return r;
     };
     std::string priming_text = samples.front().text;
     synth::rnn::AdaptResult vec, post;
     if (styled) {
       synth::rnn::AdaptOptions ao;
       ao.trainable = synth::rnn::Trainable::style;
+      ao.max_seconds = a.tuning.max_seconds;
       ao.steps = a.style_steps;
       ao.learning_rate = a.style_lr;
       if (a.style_patience > 0) ao.patience = a.style_patience;
@@ -115,25 +122,25 @@ void bench_writer(BenchContext& ctx, const Writer& writer, Figure& figure) {
         a.out + "/bench-" + tag + "-" + std::to_string(n) + "-priming.json";
     ink::save_json(prime, prime_path);
     const auto primed = write(*ctx.engine, prime_path);
-    ctx.results.add(id, "primed", n, primed, own, -1, "");
+    ctx.results.add(id, "primed", n, primed, own, {}, "");
     std::vector<ink::Ink> vector_lines, post_lines;
     if (styled && vec.saved) {
       vector_lines = write(*ctx.engine, vector_only(vec.path, ctx.model));
-      ctx.results.add(id, "style vector", n, vector_lines, own, vec.seconds, losses(vec));
+      ctx.results.add(id, "style vector", n, vector_lines, own, times["vector"], losses(vec));
       ctx.results.add(id, "style vector + primed", n, write(*ctx.engine, vec.path), own,
-                      vec.seconds, losses(vec));
+                      times["vector"], losses(vec));
     }
     if (a.post_train && post.saved) {
       post_lines = write(*ctx.engine, post.path);
-      ctx.results.add(id, train_name, n, post_lines, own, post.seconds, losses(post));
+      ctx.results.add(id, train_name, n, post_lines, own, times["top"], losses(post));
     }
     if (ctx.baseline) {
-      ctx.results.add(id, "before-style: primed", n, write(*ctx.baseline, prime_path), own, -1, "");
+      ctx.results.add(id, "before-style: primed", n, write(*ctx.baseline, prime_path), own, {}, "");
       if (a.post_train) {
         const auto r = adapt(a.tuning, a.baseline, "before-top");
         if (r.saved)
           ctx.results.add(id, "before-style: " + train_name, n, write(*ctx.baseline, r.path), own,
-                          r.seconds, losses(r));
+                          times["before-top"], losses(r));
       }
     }
     if (figure.rows.empty() && n == figure_n) {

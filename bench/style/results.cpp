@@ -26,8 +26,9 @@ Results::Results(const Union& spread, bool ocr, std::string out_dir, std::ostrea
     : spread_(spread), ocr_(ocr), dir_(std::move(out_dir)), out_(out) {}
 
 void Results::print_header() const {
-  out_ << "| writer | lines | condition | distance (9) | distance (5) | CER | adapt s | note |\n"
-          "|---|---:|---|---:|---:|---:|---:|---|\n";
+  out_ << "| writer | lines | condition | distance (9) | distance (5) | CER | adapt s | adapt cpu "
+          "s | note |\n"
+          "|---|---:|---|---:|---:|---:|---:|---:|---|\n";
 }
 
 Measured Results::ocr(int writer, const std::string& condition, size_t n,
@@ -46,13 +47,13 @@ Measured Results::ocr(int writer, const std::string& condition, size_t n,
 }
 
 Measured Results::add(int writer, const std::string& condition, size_t n,
-                      const std::vector<ink::Ink>& lines, const Union& reference, double adapt_s,
+                      const std::vector<ink::Ink>& lines, const Union& reference, Timing adapt,
                       const std::string& note) {
   Measured m = ocr(writer, condition, n, lines);
   const Union mean = mean_union(lines, kXh);
   m.distance = union_distance(mean, reference, spread_);
   m.distance5 = union_distance(mean, reference, spread_, kTodaysFeatures);
-  record(writer, condition, n, m, adapt_s, note);
+  record(writer, condition, n, m, adapt, note);
   return m;
 }
 
@@ -62,12 +63,12 @@ void Results::add_own(int writer, const std::vector<ink::Ink>& pool,
   const Union mean = mean_union(pool, kXh);
   m.distance = union_distance(mean, reference, spread_);
   m.distance5 = union_distance(mean, reference, spread_, kTodaysFeatures);
-  record(writer, "the writer's own lines", 0, m, -1,
+  record(writer, "the writer's own lines", 0, m, {},
          "distance: its " + std::to_string(pool.size()) + " other lines; CER: the reference");
 }
 
 void Results::record(int writer, const std::string& condition, size_t n, const Measured& m,
-                     double adapt_s, const std::string& note, bool print) {
+                     Timing adapt, const std::string& note, bool print) {
   if (n == 0) unsampled_[{writer, condition}] = m;
   const auto key = std::make_pair(n, condition);
   if (std::find(order_.begin(), order_.end(), condition) == order_.end())
@@ -78,23 +79,25 @@ void Results::record(int writer, const std::string& condition, size_t n, const M
   c.edits += m.edits;
   c.chars += m.chars;
   ++c.n;
-  if (adapt_s >= 0) c.seconds += adapt_s, ++c.adapted;
+  if (adapt.wall >= 0) c.wall += adapt.wall, c.cpu += adapt.cpu, ++c.adapted;
   if (!print) return;
   out_ << "| " << writer << " | " << (n ? std::to_string(n) : "-") << " | " << condition << " | "
        << fixed(m.distance, 2) << " | " << fixed(m.distance5, 2) << " | "
-       << (ocr_ ? cer(m.edits, m.chars) : "-") << " | " << (adapt_s >= 0 ? fixed(adapt_s, 0) : "-")
-       << " | " << note << " |" << std::endl;
+       << (ocr_ ? cer(m.edits, m.chars) : "-") << " | "
+       << (adapt.wall >= 0 ? fixed(adapt.wall, 0) + " | " + fixed(adapt.cpu, 0) : "- | -") << " | "
+       << note << " |" << std::endl;
 }
 
 void Results::also_at(int writer, size_t n) {
   if (n == 0) return;
   for (const auto& [key, m] : unsampled_)
-    if (key.first == writer) record(writer, key.second, n, m, -1, "", false);
+    if (key.first == writer) record(writer, key.second, n, m, {}, "", false);
 }
 
 void Results::print_summary() const {
-  out_ << "\n| lines | condition | writers | distance (9) | distance (5) | CER | adapt s |\n"
-          "|---:|---|---:|---:|---:|---:|---:|\n";
+  out_ << "\n| lines | condition | writers | distance (9) | distance (5) | CER | adapt s | adapt "
+          "cpu s |\n"
+          "|---:|---|---:|---:|---:|---:|---:|---:|\n";
   std::vector<size_t> sizes;
   for (const auto& [key, c] : cells_)
     if (std::find(sizes.begin(), sizes.end(), key.first) == sizes.end()) sizes.push_back(key.first);
@@ -109,7 +112,10 @@ void Results::print_summary() const {
       out_ << "| " << (n ? std::to_string(n) : "-") << " | " << condition << " | " << c.n << " | "
            << fixed(c.distance / double(c.n), 2) << " | " << fixed(c.distance5 / double(c.n), 2)
            << " | " << (ocr_ ? cer(c.edits, c.chars) : "-") << " | "
-           << (c.adapted ? fixed(c.seconds / double(c.adapted), 0) : "-") << " |\n";
+           << (c.adapted ? fixed(c.wall / double(c.adapted), 0) + " | " +
+                               fixed(c.cpu / double(c.adapted), 0)
+                         : "- | -")
+           << " |\n";
     }
 }
 

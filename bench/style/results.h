@@ -15,6 +15,12 @@ namespace style_bench {
 
 constexpr double kXh = 2.5;  // the corpus's x-height, and the one the lines are generated at
 
+// An adaptation's wall time, and its CPU time: on one thread, what the wall time would be on an
+// idle core (the benchmark shares its cores with training runs). Negative: no adaptation.
+struct Timing {
+  double wall = -1, cpu = -1;
+};
+
 struct Measured {
   double distance = 0, distance5 = 0;  // the union's, today's five
   size_t edits = 0, chars = 0;         // Tesseract's, 0 and 0 without OCR
@@ -25,9 +31,9 @@ class Results {
   Results(const Union& spread, bool ocr, std::string out_dir, std::ostream& out);
   void print_header() const;
   // Measures `lines` against `reference`, prints the row and adds it to `condition` at `n` lines
-  // (0: no samples used). `adapt_s` < 0: no adaptation.
+  // (0: no samples used).
   Measured add(int writer, const std::string& condition, size_t n,
-               const std::vector<ink::Ink>& lines, const Union& reference, double adapt_s,
+               const std::vector<ink::Ink>& lines, const Union& reference, Timing adapt,
                const std::string& note);
   // The floor and the ceiling: the writer's other lines (`pool`) against the reference for the
   // distance, and Tesseract's CER on the reference lines themselves (the texts every condition
@@ -43,10 +49,10 @@ class Results {
  private:
   Measured ocr(int writer, const std::string& condition, size_t n,
                const std::vector<ink::Ink>& lines) const;
-  void record(int writer, const std::string& condition, size_t n, const Measured& m, double adapt_s,
+  void record(int writer, const std::string& condition, size_t n, const Measured& m, Timing adapt,
               const std::string& note, bool print = true);
   struct Cell {
-    double distance = 0, distance5 = 0, seconds = 0;
+    double distance = 0, distance5 = 0, wall = 0, cpu = 0;
     size_t edits = 0, chars = 0, n = 0, adapted = 0;
   };
   Union spread_;

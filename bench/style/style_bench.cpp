@@ -13,9 +13,11 @@
 // and with --baseline FILE (e.g. the network before style inputs) its pretrained, primed and
 // post-trained lines in the same run. Adaptation runs on --threads (1: the one core).
 //   style_bench --corpus DIR [--split valid|test] [--model FILE] [--baseline FILE] [--writers N]
+//               [--only ID,ID]
 //               [--sizes 5,10,20] [--eval N] [--threads N] [--out DIR]
 //               [--figure FILE.svg] [--no-ocr] [--no-post-train] [--train output|top|all]
 //               [--steps N] [--lr X] [--l2-sp X] [--rehearsal N] [--patience N]
+//               [--max-seconds S] (the wall-clock budget of each adaptation, default 540)
 //               [--style-steps N] [--style-lr X] [--style-patience N]
 #include <sys/stat.h>
 
@@ -115,7 +117,11 @@ int main(int argc, char** argv) {
         synth::rnn::make_rnn_engine(a.model, a.threads),
         a.baseline.empty() ? nullptr : synth::rnn::make_rnn_engine(a.baseline, a.threads)};
     std::cout << "\nchosen:";
-    const std::vector<size_t> chosen = choose_writers(candidates, a.writers);
+    std::vector<size_t> chosen;
+    if (a.only.empty()) chosen = choose_writers(candidates, a.writers);
+    for (size_t id : a.only)
+      for (size_t i = 0; i < candidates.size(); ++i)
+        if (candidates[i].id == int(id)) chosen.push_back(i);
     for (size_t i : chosen)
       std::cout << " " << candidates[i].id << " (" << candidates[i].kind.name() << ")";
     std::cout << "\nbias " << synth::Options{}.bias << ", seed 11; adaptation on " << a.threads
