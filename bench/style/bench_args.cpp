@@ -11,8 +11,7 @@ const char* kUsage =
     "[--writers N] [--only ID,ID] [--sizes 5,10,20] [--eval N] [--threads N] [--out DIR] "
     "[--figure FILE.svg] [--no-ocr] [--no-post-train] [--train output|top|all] [--steps N] "
     "[--lr X] [--l2-sp X] [--rehearsal N] [--patience N] [--max-seconds S] [--style-steps N] "
-    "[--style-lr X] "
-    "[--style-patience N]";
+    "[--style-lr X] [--style-patience N] [--style-l2 X]";
 
 std::vector<size_t> parse_list(const std::string& s) {
   std::vector<size_t> out;
@@ -79,6 +78,8 @@ BenchArgs parse_args(int argc, char** argv) {
       b.style_lr = std::stod(next());
     else if (a == "--style-patience")
       b.style_patience = std::stoi(next());
+    else if (a == "--style-l2")
+      b.style_l2 = std::stod(next());
     else
       throw std::invalid_argument("unknown option " + a + "\n" + kUsage);
   }

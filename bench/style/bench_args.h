@@ -28,6 +28,10 @@ struct BenchArgs {
   int style_steps = synth::rnn::kStyleFitSteps;
   double style_lr = synth::rnn::kStyleFitLearningRate;
   int style_patience = -1;  // -1: the post-training's
+  // An L2 prior on the fitted vector (AdaptOptions::l2_sp toward its start, zero: the average
+  // writer): 0, as penscript adapt; training held its writers' vectors to 0.01 x |s|^2
+  // (--style-l2).
+  double style_l2 = 0;
 };
 
 // Throws std::invalid_argument (with the usage) for an unknown or incomplete option.

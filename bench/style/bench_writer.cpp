@@ -106,6 +106,7 @@ void bench_writer(BenchContext& ctx, const Writer& writer, Figure& figure) {
       ao.max_seconds = a.tuning.max_seconds;
       ao.steps = a.style_steps;
       ao.learning_rate = a.style_lr;
+      ao.l2_sp = a.style_l2;
       if (a.style_patience > 0) ao.patience = a.style_patience;
       vec = adapt(ao, a.model, "vector");
       priming_text = vec.priming_text;
