@@ -4,6 +4,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -19,8 +20,10 @@ using ::testing::HasSubstr;
 
 namespace {
 
+// Per process: CTest runs each test in a process of its own, two at a time, and two tests that
+// wrote the same word list raced (one read it while the other rewrote it).
 std::string temp_path(const std::string& name) {
-  return ::testing::TempDir() + "/penscript_corpus_" + name;
+  return ::testing::TempDir() + "/penscript_corpus_" + std::to_string(::getpid()) + "_" + name;
 }
 
 void write_file(const std::string& path, const std::string& text) {
