@@ -1,9 +1,12 @@
 #include "fleet/worker.h"
 
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <functional>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -19,7 +22,10 @@ using Clock = std::chrono::steady_clock;
 
 // Reports a job's progress to the queue at most every heartbeat, and turns a cancel, a stop asked
 // for and a queue that cannot be reached or refuses a report into a stop between moves (the pen
-// lifted).
+// lifted). The reports go from a thread of their own: a queue server that is slow to answer (a
+// PostgreSQL host gone from the network takes its connect timeout) must not hold up the moves
+// while the pen is down. Only the newest progress waits to be sent. flush() sends it and ends
+// the thread; the flags are read after it.
 class QueueReporter : public pipeline::RunObserver {
  public:
   QueueReporter(Queue& queue, const Job& job, const WorkerOptions& options, std::string resume,
@@ -29,7 +35,9 @@ class QueueReporter : public pipeline::RunObserver {
         options_(options),
         resume_(std::move(resume)),
         base_(done_before),
-        total_(total) {}
+        total_(total),
+        thread_([this] { send_reports(); }) {}
+  ~QueueReporter() override { flush(); }
 
   std::atomic<bool> halt{false};
   bool cancelled = false;
@@ -51,11 +59,44 @@ class QueueReporter : public pipeline::RunObserver {
     report(base_, true);
   }
 
+  // Sends the last progress asked for, then stops the reporting thread; the queue is the caller's
+  // again.
+  void flush() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      quit_ = true;
+    }
+    wake_.notify_one();
+    if (thread_.joinable()) thread_.join();
+  }
+
  private:
   void report(size_t done, bool now) {
     const Clock::time_point t = Clock::now();
     if (!now && t - last_ < std::chrono::duration<double>(options_.heartbeat_s)) return;
     last_ = t;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      pending_ = done;
+    }
+    wake_.notify_one();
+  }
+
+  void send_reports() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [this] { return pending_ || quit_; });
+      if (!pending_) return;  // quit, nothing left to send
+      const size_t done = *pending_;
+      pending_.reset();
+      lock.unlock();
+      send(done);
+      lock.lock();
+    }
+  }
+
+  void send(size_t done) {
+    if (!queue_refused.empty() || cancelled) return;  // stopping already; the job is not ours
     try {
       if (!queue_.progress(job_.id, options_.machine, static_cast<int64_t>(done),
                            static_cast<int64_t>(total_), resume_)) {
@@ -79,6 +120,11 @@ class QueueReporter : public pipeline::RunObserver {
   size_t base_;
   const size_t total_;
   Clock::time_point last_{};
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::optional<size_t> pending_;  // the newest progress not sent yet
+  bool quit_ = false;
+  std::thread thread_;  // last: starts once the members it uses exist
 };
 
 size_t moves_left(const std::vector<pipeline::PageJob>& pages) {
@@ -238,11 +284,13 @@ WorkerSummary run_worker(Queue& queue, link::Streamer& streamer, const machine::
       try {
         result = pipeline::run_jobs(streamer, profile, planned.pages, run, reporter);
       } catch (const std::exception& e) {  // the machine was lost: its position is unknown
+        reporter.flush();
         const std::string why = e.what();
         settle(JobState::needs_attention, [&] { queue.needs_attention(job->id, me, resume, why); });
         log(name + ": needs attention: " + why);
         throw;
       }
+      reporter.flush();
       if (!reporter.queue_refused.empty()) {
         throw QueueError("the queue refused a report on " + name +
                          " (stopped with the pen lifted; its journal job " +

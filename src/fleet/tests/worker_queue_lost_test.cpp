@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
+#include <functional>
+#include <thread>
 
 #include "fleet/queue.h"
 #include "fleet/worker.h"
@@ -38,8 +41,11 @@ class FlakyQueue : public Queue {
     gate("start");
     q_->start(id, m);
   }
+  std::function<void()> on_progress;  // runs before each progress report is answered
+
   bool progress(int64_t id, const std::string& m, int64_t d, int64_t t,
                 const std::string& r) override {
+    if (on_progress) on_progress();
     gate("progress");
     return q_->progress(id, m, d, t, r);
   }
@@ -164,6 +170,34 @@ TEST_F(WorkerQueueLost, MidLetterItStopsPenLiftedAndContinuesFromItsJournalOnceI
   EXPECT_EQ(writing, 2) << log();
   // No new job was claimed while the first was stopped.
   EXPECT_EQ(std::count(queue_->answered.begin(), queue_->answered.end(), "claim"), 3);
+}
+
+// A queue server slow to answer (a PostgreSQL host gone from the network waits out its connect
+// timeout) does not hold up the moves, which would leave the pen resting on the paper: the letter
+// is written to its last move while the first report from the writing still waits for its answer.
+TEST_F(WorkerQueueLost, ASlowQueueDoesNotHoldUpTheMoves) {
+  queue_->add_batch({{"a", kLetter, 1}});
+  options_.home_check = false;
+  bool written_while_waiting = false, waited = false;
+  int reports = 0;
+  queue_->on_progress = [&] {
+    // The first report is the job's start, before any move; the second comes from the writing.
+    if (++reports != 2) return;
+    waited = true;
+    journal::Journal journal((dir_ / "journal.db").string());
+    for (int i = 0; i < 400 && !written_while_waiting; ++i) {
+      const std::vector<journal::JobEntry> last = journal.recent(1);
+      written_while_waiting = !last.empty() && last[0].moves_total() > 0 &&
+                              last[0].moves_done() == last[0].moves_total();
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  };
+  const WorkerSummary s = run();
+  EXPECT_TRUE(waited);
+  EXPECT_TRUE(written_while_waiting) << "the moves waited for the queue's answer";
+  EXPECT_EQ(s.done, 1) << log();
+  EXPECT_EQ(queue_->jobs().at(0).state, JobState::done);
+  EXPECT_EQ(queue_->jobs().at(0).moves_done, queue_->jobs().at(0).moves_total);
 }
 
 }  // namespace
