@@ -17,6 +17,7 @@
 #include "machine/profile.h"
 #include "merge/letter.h"
 #include "merge/merge.h"
+#include "output_files.h"
 #include "synth/engine.h"
 
 namespace {
@@ -26,14 +27,6 @@ struct MergeArgs {
   app::EngineArgs engine;  // --seed is the base seed: each letter's is derived from it and its row
   std::string svg_dir, json_file;
 };
-
-std::string read_file(const std::string& path, const char* what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(std::string("cannot read the ") + what + " " + path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Written beside the target, then renamed: an interrupted write leaves no half file.
 void write_file(const std::string& path, const std::string& content) {
@@ -60,10 +53,10 @@ int run_merge(const MergeArgs& a) {
   }
   try {
     const merge::Template body =
-        merge::parse_template(read_file(a.template_file, "template"), a.template_file);
+        merge::parse_template(app::read_file(a.template_file, "template"), a.template_file);
     std::optional<merge::Template> back;
     if (!a.return_file.empty()) {
-      back = merge::parse_template(read_file(a.return_file, "return address"), a.return_file);
+      back = merge::parse_template(app::read_file(a.return_file, "return address"), a.return_file);
     }
     const merge::CsvTable data = merge::read_csv_file(a.data_file);
     std::unique_ptr<synth::Engine> engine = synth::make_engine(app::engine_name(a.engine));

@@ -12,6 +12,7 @@
 #include "fleet/merge_jobs.h"
 #include "fleet/queue.h"
 #include "fleet/queue_view.h"
+#include "output_files.h"
 
 namespace {
 
@@ -39,26 +40,18 @@ std::unique_ptr<fleet::Queue> open(const QueueArgs& a) {
   return fleet::open_queue(a.url.empty() ? fleet::default_queue_url() : a.url);
 }
 
-std::string read_file(const std::string& path, const char* what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(std::string("cannot read the ") + what + " " + path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The merge checked whole (every row, every letter on its format and the machine's bed); a bad
 // row is reported with its line and column and nothing is added.
 std::vector<fleet::NewJob> merged_jobs(const QueueArgs& a) {
   if (a.template_file.empty() != a.data_file.empty())
     throw std::invalid_argument("a merge needs both --template FILE and --data FILE.csv");
   fleet::MergeTexts texts;
-  texts.template_text = read_file(a.template_file, "template");
+  texts.template_text = app::read_file(a.template_file, "template");
   texts.template_name = a.template_file;
-  texts.csv_text = read_file(a.data_file, "data");
+  texts.csv_text = app::read_file(a.data_file, "data");
   texts.csv_name = a.data_file;
   if (!a.return_file.empty()) {
-    texts.return_address_text = read_file(a.return_file, "return address");
+    texts.return_address_text = app::read_file(a.return_file, "return address");
     texts.return_address_name = a.return_file;
   }
   merge::MergeOptions mo;

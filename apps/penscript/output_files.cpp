@@ -37,6 +37,14 @@ std::string read_text(const std::string& text, const std::string& file) {
   return s;
 }
 
+std::string read_file(const std::string& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(std::string("cannot read the ") + what + " " + path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 std::string page_path(const std::string& path, size_t page, size_t pages) {
   if (path.empty() || pages == 1) return path;
   const size_t dot = path.find_last_of('.');

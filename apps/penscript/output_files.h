@@ -15,6 +15,9 @@ namespace app {
 // Throws std::invalid_argument for both or too much, std::runtime_error for a file not readable.
 std::string read_text(const std::string& text, const std::string& file);
 
+// A whole file (a template, a CSV); std::runtime_error "cannot read the WHAT PATH" if it cannot be.
+std::string read_file(const std::string& path, const char* what);
+
 // out.svg -> out.svg for a single page, out-p2.svg for the second of several.
 std::string page_path(const std::string& path, size_t page, size_t pages);
 
