@@ -28,17 +28,6 @@ struct MergeArgs {
   std::string svg_dir, json_file;
 };
 
-// Written beside the target, then renamed: an interrupted write leaves no half file.
-void write_file(const std::string& path, const std::string& content) {
-  const std::string partial = path + ".partial";
-  {
-    std::ofstream out(partial, std::ios::binary);
-    out << content;
-    if (!out.flush()) throw std::runtime_error("cannot write " + partial);
-  }
-  std::filesystem::rename(partial, path);
-}
-
 int report(const std::vector<std::string>& problems, size_t total) {
   std::fprintf(stderr, "penscript merge: %zu problem%s; nothing was written:\n", total,
                total == 1 ? "" : "s");
@@ -81,11 +70,11 @@ int run_merge(const MergeArgs& a) {
         so.page_border = true;
         std::string n = std::to_string(docs[i].row);
         n.insert(0, digits - n.size(), '0');
-        write_file(a.svg_dir + "/row-" + n + ".svg", ink::to_svg(letters[i].ink, so));
+        app::write_file(a.svg_dir + "/row-" + n + ".svg", ink::to_svg(letters[i].ink, so));
       }
     }
     if (!a.json_file.empty())
-      write_file(a.json_file, merge::documents_to_json(docs).dump(2) + "\n");
+      app::write_file(a.json_file, merge::documents_to_json(docs).dump(2) + "\n");
     std::fprintf(stderr, "%zu letters on %s (engine %s, base seed %llu)%s%s%s%s\n", docs.size(),
                  letters.front().format.description.c_str(), engine->name().c_str(),
                  static_cast<unsigned long long>(mo.options.seed),

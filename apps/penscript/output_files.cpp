@@ -1,5 +1,6 @@
 #include "output_files.h"
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -55,10 +56,17 @@ std::string page_path(const std::string& path, size_t page, size_t pages) {
 }
 
 void write_file(const std::string& path, const std::string& content) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  out << content;
-  if (!out) throw std::runtime_error("failed writing " + path);
+  // Written beside the target, then renamed: an interrupted write leaves no half file.
+  const std::string partial = path + ".partial";
+  {
+    std::ofstream out(partial, std::ios::binary);
+    if (!out) throw std::runtime_error("cannot write " + path);
+    out << content;
+    if (!out.flush()) throw std::runtime_error("failed writing " + path);
+  }
+  std::error_code ec;
+  std::filesystem::rename(partial, path, ec);
+  if (ec) throw std::runtime_error("cannot write " + path + ": " + ec.message());
 }
 
 void save_preview_svg(const machine::Job& job, double page_w_mm, double page_h_mm, bool show_travel,

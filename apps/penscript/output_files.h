@@ -21,7 +21,8 @@ std::string read_file(const std::string& path, const char* what);
 // out.svg -> out.svg for a single page, out-p2.svg for the second of several.
 std::string page_path(const std::string& path, size_t page, size_t pages);
 
-// Throws std::runtime_error saying which file could not be written.
+// Written whole or not at all (beside the target, then renamed); throws std::runtime_error saying
+// which file could not be written.
 void write_file(const std::string& path, const std::string& content);
 
 // The job's preview (what is drawn, pen-up travel dashed with `show_travel`) on a page this size.
