@@ -15,6 +15,7 @@ struct TrainArgs {
   synth::rnn::TrainOptions options;
   synth::rnn::PrepareOptions prepare;
   size_t max_lines = 0;
+  std::vector<std::string> lr_from;  // STEP:RATE items
 };
 
 app::CommandRegistration train_command{
@@ -41,6 +42,9 @@ app::CommandRegistration train_command{
        sub.add_option("--init", o.init_model_path,
                       "warm start: begin from this trained model's weights (step 0)");
        sub.add_option("--lr", o.learning_rate, "Adam learning rate");
+       sub.add_option("--lr-from", args->lr_from,
+                      "STEP:RATE, repeatable: the learning rate from that step on (a schedule "
+                      "that a resumed run follows, e.g. --lr-from 8000:1e-4)");
        sub.add_option("--clip", o.clip_norm, "global gradient-norm clip");
        sub.add_option("--threads", o.threads, "libtorch threads");
        sub.add_option("--checkpoint-minutes", o.checkpoint_minutes, "minutes between checkpoints");
@@ -58,6 +62,7 @@ app::CommandRegistration train_command{
          // Spinning OpenMP workers slow everything down on a shared machine.
          setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
          auto& opt = args->options;
+         opt.learning_rate_from = synth::rnn::parse_learning_rate_from(args->lr_from);
          opt.model_path = args->output;
          opt.checkpoint_path = args->checkpoint;
          opt.log_path = args->log;

@@ -4,8 +4,10 @@
 #include <torch/torch.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -363,6 +365,46 @@ std::string fixed(double v, int digits = 4) {
 
 }  // namespace
 
+std::vector<std::pair<int64_t, double>> parse_learning_rate_from(
+    const std::vector<std::string>& items) {
+  std::vector<std::pair<int64_t, double>> out;
+  for (const std::string& item : items) {
+    const auto bad = [&](const std::string& why) {
+      return std::invalid_argument("--lr-from '" + item + "': " + why);
+    };
+    const size_t colon = item.find(':');
+    if (colon == std::string::npos) throw bad("write STEP:RATE, e.g. 8000:1e-4");
+    const std::string step_text = item.substr(0, colon), rate_text = item.substr(colon + 1);
+    int64_t step = 0;
+    const auto [end, ec] =
+        std::from_chars(step_text.data(), step_text.data() + step_text.size(), step);
+    if (ec != std::errc() || end != step_text.data() + step_text.size() || step_text.empty())
+      throw bad("the step is not a whole number");
+    char* rate_end = nullptr;
+    const double rate = std::strtod(rate_text.c_str(), &rate_end);
+    if (rate_text.empty() || *rate_end != '\0') throw bad("the rate is not a number");
+    if (step < 1) throw bad("the step must be 1 or more");
+    if (!std::isfinite(rate) || rate < 0) throw bad("the rate must be a number 0 or more");
+    for (const auto& [s, r] : out)
+      if (s == step) throw bad("step " + std::to_string(step) + " is given twice");
+    out.emplace_back(step, rate);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+double learning_rate_at(const TrainOptions& options, int64_t step) {
+  double rate = options.learning_rate;
+  int64_t latest = 0;  // the entries need not be sorted
+  for (const auto& [from, r] : options.learning_rate_from) {
+    if (step >= from && from > latest) {
+      rate = r;
+      latest = from;
+    }
+  }
+  return rate;
+}
+
 ModelFile initial_model(const ModelInfo& info, uint64_t seed) {
   return to_file(initialise(info, seed), nullptr);
 }
@@ -540,6 +582,8 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
     record["batch"] = batch_size;
     record["seed"] = order_seed;
     record["learning_rate"] = options.learning_rate;
+    if (!options.learning_rate_from.empty())
+      record["learning_rate_from"] = options.learning_rate_from;  // [[step, rate], ...]
     if (!options.corpus_record.is_null()) record["corpus"] = options.corpus_record;
     if (options.points_per_second > 0) record["points_per_second"] = options.points_per_second;
     file.header["training"] = record;
@@ -582,7 +626,7 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
     const double norm = clip_gradients(net, options.clip_norm);
     ++step;
     if (std::isfinite(loss_sum) && std::isfinite(norm)) {
-      adam_step(net, adam, options.learning_rate);
+      adam_step(net, adam, learning_rate_at(options, step));
     } else {
       for (const auto& name : net.names) net[name].mutable_grad().zero_();
       say("step " + std::to_string(step) + ": non-finite loss or gradient, update skipped");

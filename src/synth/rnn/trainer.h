@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "synth/rnn/dataset.h"
@@ -39,6 +40,10 @@ struct TrainOptions {
   // the model so the sampler can give its ink real time stamps.
   double points_per_second = 0;
   double learning_rate = 1e-3;
+  // Lower learning rates for later steps: {step, rate} pairs, the rate from that step on (sorted
+  // by step). A schedule in the options, not in the checkpoint, so a resumed run follows it and
+  // the recipe that trained a network is its command line.
+  std::vector<std::pair<int64_t, double>> learning_rate_from;
   double clip_norm = 3.0;  // global gradient-norm clip
   int threads = 1;
   double checkpoint_minutes = 3;       // wall-clock interval between checkpoints
@@ -48,6 +53,16 @@ struct TrainOptions {
   nlohmann::json corpus_record;  // copied into the model's header (where the data came from)
   std::function<void(const std::string&)> progress;  // one line per report
 };
+
+// "STEP:RATE" items (`penscript train --lr-from`) as learning_rate_from, sorted by step. Throws
+// std::invalid_argument naming the item for a malformed one, a step below 1, a negative or
+// non-finite rate, or a step given twice.
+std::vector<std::pair<int64_t, double>> parse_learning_rate_from(
+    const std::vector<std::string>& items);
+
+// The learning rate of step `step` (1-based): the last learning_rate_from entry at or before it,
+// else learning_rate.
+double learning_rate_at(const TrainOptions& options, int64_t step);
 
 struct TrainResult {
   int64_t steps = 0;

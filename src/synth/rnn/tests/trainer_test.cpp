@@ -133,6 +133,51 @@ TEST(Trainer, WarmStartBeginsFromTheGivenNetwork) {
             from.tensors.at("p/out_w").data);
 }
 
+TEST(Trainer, LearningRateFollowsItsScheduleAcrossAResume) {
+  const auto lines = testing::synthetic_lines(kTexts, 3);
+  // Rate 0 from step 3 on: steps 3 and 4 leave the weights of step 2, also when the run is
+  // stopped after step 2 and resumed (the schedule is in the options, not the checkpoint).
+  TrainOptions o = tiny_options(testing::temp_dir("lr-from"));
+  o.learning_rate_from = parse_learning_rate_from({"3:0"});
+  o.steps = 2;
+  train(o, lines, {});
+  const ModelFile at2 = load_model_file(o.model_path);
+  o.steps = 4;
+  o.resume = true;
+  train(o, lines, {});
+  const ModelFile at4 = load_model_file(o.model_path);
+  for (const auto& [name, tensor] : at2.tensors)
+    EXPECT_EQ(tensor.data, at4.tensors.at(name).data) << name;
+  EXPECT_EQ(at4.header["training"]["learning_rate_from"], nlohmann::json::parse("[[3, 0.0]]"));
+
+  // Without the schedule the same two steps move them.
+  TrainOptions plain = tiny_options(testing::temp_dir("lr-plain"));
+  plain.steps = 4;
+  train(plain, lines, {});
+  EXPECT_NE(load_model_file(plain.model_path).tensors.at("p/out_w").data,
+            at2.tensors.at("p/out_w").data);
+}
+
+TEST(Trainer, LearningRateScheduleIsReadAndCheckedByItem) {
+  TrainOptions o;
+  o.learning_rate = 3e-4;
+  o.learning_rate_from = parse_learning_rate_from({"9000:1e-5", "8000:1e-4"});
+  EXPECT_DOUBLE_EQ(learning_rate_at(o, 1), 3e-4);
+  EXPECT_DOUBLE_EQ(learning_rate_at(o, 7999), 3e-4);
+  EXPECT_DOUBLE_EQ(learning_rate_at(o, 8000), 1e-4);
+  EXPECT_DOUBLE_EQ(learning_rate_at(o, 9000), 1e-5);
+  for (const std::string bad : {"8000", "x:1e-4", "8000:", "8000:fast", "0:1e-4", "-5:1e-4",
+                                "8000:-1", "8000:nan", "12.5:1e-4"}) {
+    try {
+      parse_learning_rate_from({bad});
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("'" + bad + "'"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(parse_learning_rate_from({"8000:1e-4", "8000:1e-5"}), std::invalid_argument);
+}
+
 TEST(Trainer, ResumeWithoutCheckpointIsAClearError) {
   const std::string dir = testing::temp_dir("nockpt");
   TrainOptions o = tiny_options(dir);
