@@ -36,8 +36,10 @@ void add_engine_options(CLI::App& app, EngineArgs& args, unsigned which) {
                    "(penscript adapt) or an ink JSON file to prime with");
   }
   if (which & kEngineWriter) {
-    app.add_option("--writer", o.writer,
-                   "rnn, a network with style inputs: random (a writer drawn by --writer-seed)");
+    app.add_option(
+        "--writer", o.writer,
+        "rnn, a network with style inputs: random (a writer drawn by --writer-seed) or a "
+        "training writer's number (UNIPEN corpus writer N)");
     app.add_option("--writer-seed", o.writer_seed, "which random writer")->capture_default_str();
   }
   if (which & kEngineBias) {

@@ -3,6 +3,7 @@
 // next to the font engine on the same sentences. Fixed rendering as bench/legibility: black 2 px
 // lines, 40 px line height (3 x-heights), rsvg-convert, `tesseract --psm 13`.
 //   rnn_bench [--model FILE] [--out DIR] [--sentences N] [--biases 0.25,0.75,1.5] [--style S]
+//             [--writer random|N]
 //             [--figures DIR] [--threads 2] [--runs 3] [--runaway-lines 150] [--cer-seeds 1]
 //             [--show-ocr] [--no-ocr] [--speed-only]
 // --speed-only stops after the speed table (bench/rnn/run.sh --baseline-commit runs it in turn with
@@ -79,7 +80,8 @@ void save_figure(const std::vector<ink::Ink>& lines, const std::vector<std::stri
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string model = synth::rnn::default_model_path(), out = "/tmp/rnn-bench", figures, style;
+  std::string model = synth::rnn::default_model_path(), out = "/tmp/rnn-bench", figures, style,
+              writer;
   std::vector<double> biases = {0.25, 0.75, 1.5};
   size_t sentences = 15;
   size_t runaway_lines = 150;
@@ -101,6 +103,8 @@ int main(int argc, char** argv) {
       biases = parse_list(next());
     else if (a == "--style")
       style = next();
+    else if (a == "--writer")
+      writer = next();
     else if (a == "--figures")
       figures = next();
     else if (a == "--threads")
@@ -119,7 +123,8 @@ int main(int argc, char** argv) {
       speed_only = true;
     else {
       std::cerr << "usage: rnn_bench [--model FILE] [--out DIR] [--sentences N] [--biases a,b,c] "
-                   "[--style S] [--figures DIR] [--threads T] [--runs R] [--runaway-lines N] "
+                   "[--style S] [--writer random|N] [--figures DIR] [--threads T] [--runs R] "
+                   "[--runaway-lines N] "
                    "[--cer-seeds N] [--show-ocr] [--no-ocr] [--speed-only]\n";
       return 2;
     }
@@ -152,6 +157,10 @@ int main(int argc, char** argv) {
     auto engine = synth::rnn::make_rnn_engine(model, threads);
     synth::rnn::SampleOptions so;
     so.threads = threads;
+    if (writer == "random")
+      so.style = synth::rnn::random_writer(sampler.info(), 1);
+    else if (!writer.empty())
+      so.style = synth::rnn::training_writer(file, std::stoi(writer));
 
     // Runaway share per bias: the sentences again and again, each line its own random stream.
     std::vector<std::string> many;
@@ -179,6 +188,7 @@ int main(int argc, char** argv) {
         o.bias = b;
         o.seed = 100;
         o.style = style;
+        o.writer = writer;
         std::cout << "| rnn | " << b << " | "
                   << cer_percent(*engine, texts, o, out, "rnn-" + std::to_string(b), cer_seeds,
                                  show_ocr)
@@ -202,12 +212,14 @@ int main(int argc, char** argv) {
         o.bias = b;
         o.seed = 3;
         o.style = style;
+        o.writer = writer;
         rows.push_back(engine->write_line(sentence, o));
       }
       save_figure(rows, {}, 2.5, figures + "/rnn-biases.svg");
       synth::Options o;
       o.seed = 5;
       o.style = style;
+      o.writer = writer;
       const std::vector<std::string> paragraph = {
           "Dear Anna,", "thank you for the lovely flowers,", "they brighten the whole room.",
           "See you on Monday at the station,", "with love, Sam"};

@@ -37,8 +37,8 @@ struct Options {
   uint64_t seed = 1;         // same seed, same text, same options: same ink
   std::string style;         // engine-specific: a font or writer for `font`, a style file for `rnn`
   // rnn, a network with style inputs: "random" writes as a writer that never was, drawn from the
-  // training writers' style vectors by writer_seed; "" as the style's fitted writer, or the
-  // average writer. Ignored by the font engine.
+  // training writers' style vectors by writer_seed; a number ("12") as that training writer; ""
+  // as the style's fitted writer, or the average writer. Ignored by the font engine.
   std::string writer;
   uint64_t writer_seed = 1;
   // Work that may be stopped before it ends (synth/cancel.h): write_lines then throws Cancelled.

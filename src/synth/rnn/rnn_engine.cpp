@@ -14,6 +14,12 @@
 namespace synth::rnn {
 namespace {
 
+// `--writer 12`: a training writer's number (digits only, short enough for an int).
+bool is_writer_number(const std::string& s) {
+  return !s.empty() && s.size() <= 6 &&
+         std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
 class RnnEngine : public Engine {
  public:
   RnnEngine(const std::string& path, int threads)
@@ -66,9 +72,12 @@ class RnnEngine : public Engine {
     if (styled) so.style = styled->style_vector;
     if (options.writer == "random")
       so.style = random_writer(sampler->info(), options.writer_seed);
+    else if (is_writer_number(options.writer))
+      so.style = training_writer(base_, std::stoi(options.writer));
     else if (!options.writer.empty())
       throw std::invalid_argument("unknown writer '" + options.writer +
-                                  "': random, or none for the style's or the average writer");
+                                  "': random, a training writer's number, or none for the "
+                                  "style's or the average writer");
     so.bias = options.bias;
     so.temperature = options.temperature;
     so.seed = options.seed;

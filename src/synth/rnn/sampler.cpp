@@ -66,6 +66,28 @@ std::vector<float> random_writer(const ModelInfo& info, uint64_t seed) {
   return style;
 }
 
+std::vector<float> training_writer(const ModelFile& model, int writer) {
+  const auto table = model.tensors.find("p/writer_styles");
+  const std::vector<int> writers = model.header.value("style_writers", std::vector<int>{});
+  if (table == model.tensors.end() || writers.empty())
+    throw std::invalid_argument(
+        "this network has no style inputs: it learnt no training writers' hands to write in");
+  const auto row = std::find(writers.begin(), writers.end(), writer);
+  if (row == writers.end())
+    throw std::invalid_argument(
+        "this network did not train on writer " + std::to_string(writer) + " (its " +
+        std::to_string(writers.size()) + " training writers are numbered " +
+        std::to_string(writers.front()) + " to " + std::to_string(writers.back()) + ", with gaps)");
+  const Tensor& t = table->second;
+  const size_t width = t.shape.size() == 2 ? size_t(t.shape[1]) : 0;
+  const size_t at = size_t(row - writers.begin());
+  if (t.shape.size() != 2 || size_t(t.shape[0]) != writers.size() ||
+      t.data.size() < (at + 1) * width)
+    throw std::invalid_argument("this network's writer table does not match its writer list");
+  return std::vector<float>(t.data.begin() + long(at * width),
+                            t.data.begin() + long((at + 1) * width));
+}
+
 struct Sampler::Impl {
   ModelInfo info;
   Eigen::Index h = 0, a = 0, k = 0, m = 0, layers = 0;

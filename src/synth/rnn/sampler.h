@@ -50,6 +50,11 @@ struct SampleOptions {
 // std::invalid_argument for a network without style inputs or without that distribution.
 std::vector<float> random_writer(const ModelInfo& info, uint64_t seed);
 
+// The style vector a network with style inputs learnt for one of its training writers: the row of
+// its writer_styles table for corpus writer `writer` (the header's style_writers). Throws
+// std::invalid_argument for a network without style inputs or a writer it did not train on.
+std::vector<float> training_writer(const ModelFile& model, int writer);
+
 // Handwriting to imitate (Graves 5.5): the network first reads these offsets (x-heights, as a
 // Line) with their text, then writes the requested text in the same hand.
 struct Priming {

@@ -292,6 +292,34 @@ TEST(StyleVector, TheEngineWritesARandomWriterBySeed) {
                std::invalid_argument);
 }
 
+TEST(StyleVector, TheEngineWritesATrainingWriterByNumber) {
+  const std::string dir = testing::temp_dir("style-by-number");
+  const ModelFile model = two_writer_model(dir);
+  // Writer 20 is the table's second row.
+  EXPECT_EQ(training_writer(model, 20), row(model, 1));
+  EXPECT_EQ(training_writer(model, 10), row(model, 0));
+  try {
+    training_writer(model, 15);
+    ADD_FAILURE() << "writer 15 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("numbered 10 to 20"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(training_writer(strong_model(0), 10), std::invalid_argument);
+
+  auto engine = make_rnn_engine(dir + "/two.psrnn", 1);
+  Options o;
+  o.style = "none";
+  o.writer = "20";
+  const auto left = ink_coordinates(engine->write_line("abc", o));
+  EXPECT_EQ(ink_coordinates(engine->write_line("abc", o)), left);
+  o.writer = "10";
+  EXPECT_NE(ink_coordinates(engine->write_line("abc", o)), left);
+  o.writer = "15";
+  EXPECT_THROW(engine->write_line("abc", o), std::invalid_argument);
+  o.writer = "99999999999";  // not a number an int holds: an unknown writer, not a crash
+  EXPECT_THROW(engine->write_line("abc", o), std::invalid_argument);
+}
+
 // The synthetic writer as samples for adapt (millimetres, x-height 2.5 mm as the corpus).
 std::vector<StyleSample> samples_of(const std::vector<Line>& lines) {
   std::vector<StyleSample> out;
