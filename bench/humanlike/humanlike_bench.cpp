@@ -10,6 +10,7 @@
 #include <cctype>
 #include <chrono>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -233,7 +234,10 @@ int main(int argc, char** argv) {
   setenv("OMP_THREAD_LIMIT", "1", 0);  // tesseract's threads only contend on a busy machine
   try {
     const Args a = parse(argc, argv);
-    ::mkdir(a.out.c_str(), 0755);
+    // Both folders now, not after minutes of sampling: --figures docs/images-new must not fail
+    // at the end.
+    for (const std::string& dir : {a.out, a.figures})
+      if (!dir.empty()) std::filesystem::create_directories(dir);
     const synth::corpus::Meta meta = synth::corpus::read_meta(a.corpus + "/meta.json");
     const double xh = meta.x_height_mm > 0 ? meta.x_height_mm : 2.5;
     json report = {{"seed", a.seed},
