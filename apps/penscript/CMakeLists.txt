@@ -3,8 +3,8 @@
 file(GLOB PENSCRIPT_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 # What several commands share for a person: reading the text, the engine options, the output
 # files, write's console.
-add_executable(penscript main.cpp engine_options.cpp ${PENSCRIPT_COMMAND_SOURCES} output_files.cpp
-                         write_console.cpp write_vm.cpp)
+add_executable(penscript main.cpp engine_options.cpp ${PENSCRIPT_COMMAND_SOURCES} machine_args.cpp
+                         output_files.cpp write_console.cpp write_vm.cpp)
 target_compile_definitions(penscript PRIVATE PENSCRIPT_VERSION="${PROJECT_VERSION}")
 target_include_directories(penscript PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src
                                               ${PROJECT_SOURCE_DIR})

@@ -11,6 +11,7 @@
 #include "journal/journal.h"
 #include "journal/resume_check.h"
 #include "link/serial_port.h"
+#include "machine_args.h"
 #include "output_files.h"
 #include "pipeline/document.h"
 #include "pipeline/pages.h"
@@ -24,22 +25,17 @@ namespace {
 
 struct WriteArgs {
   std::string text, file;
-  std::string port, profile_file;
-  int baud = 115200;
-  bool vm = false;
-  double vm_speed = 50;
-  std::string vm_faults;   // faults the VM injects, as `penscript vm --faults` (src/vm/faults.h)
+  app::MachineArgs machine;  // --port, --baud, --vm, --vm-speed, --profile, --journal, ...
+  std::string vm_faults;     // faults the VM injects, as `penscript vm --faults` (src/vm/faults.h)
   app::EngineArgs engine;  // --engine, --seed, --style, --writer, --bias, --temperature, --x-height
   std::string page = "A5", align = "left";
   double margin = 12, line_spacing = 0;
   size_t chars_per_line = 0;
   bool dry_run = false, show_travel = false, servo = false;
-  bool home_check = true;  // home after the last page and report steps lost (--no-home-check)
-  bool shaping = true;     // simplify each page to the machine and order its strokes (--no-shaping)
+  bool shaping = true;  // simplify each page to the machine and order its strokes (--no-shaping)
   std::string svg, gcode, ink_file, trace_file, job_file;
   int only_page = 0;
-  std::string journal_path;  // empty: journal::Journal::default_path()
-  std::string resume_job;    // empty: the last interrupted job
+  std::string resume_job;  // empty: the last interrupted job
   int64_t discard = 0;
 };
 
@@ -50,36 +46,27 @@ extern "C" void on_interrupt(int) {
   std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the program at once
 }
 
-machine::Profile load_profile(const WriteArgs& a) {
-  return a.profile_file.empty() ? machine::default_profile()
-                                : machine::load_profile(a.profile_file);
-}
-
-std::string journal_file(const WriteArgs& a) {
-  return a.journal_path.empty() ? journal::Journal::default_path() : a.journal_path;
-}
-
 // The pages, on the virtual machine or the port, journaled in `jn` (when not null) as job `id`.
 int stream_pages(const WriteArgs& a, const machine::Profile& profile,
                  const std::vector<pipeline::PageJob>& jobs, size_t pages, double page_w,
                  double page_h, journal::Journal* jn, int64_t id) {
   app::WriteConsole console(jobs, pages);
   std::unique_ptr<app::WriteVm> vm;
-  if (a.vm) {
-    vm = std::make_unique<app::WriteVm>(profile, a.vm_faults, a.vm_speed);
+  if (a.machine.vm) {
+    vm = std::make_unique<app::WriteVm>(profile, a.vm_faults, a.machine.vm_speed);
     vm->report_to(console, a.trace_file, a.svg, pages, page_w, page_h);
   }
-  auto port = std::make_unique<link::SerialPort>(vm ? vm->path() : a.port, a.baud);
+  auto port = std::make_unique<link::SerialPort>(vm ? vm->path() : a.machine.port, a.machine.baud);
   link::Streamer streamer(*port, pipeline::stream_options(profile));
   app::print_connected(pipeline::connect_machine(streamer, profile));
 
   pipeline::RunOptions ro;
-  ro.home_check = a.home_check;
-  ro.speed = a.vm ? a.vm_speed : 1.0;
+  ro.home_check = a.machine.home_check;
+  ro.speed = a.machine.vm ? a.machine.vm_speed : 1.0;
   ro.journal = jn;
   ro.journal_id = id;
   ro.stop = &g_cancel;
-  console.ask_for_sheets = !a.vm;
+  console.ask_for_sheets = !a.machine.vm;
   console.speed = ro.speed;
   if (jn) console.journal_path = jn->path();
   console.journal_id = id;
@@ -96,9 +83,9 @@ int stream_pages(const WriteArgs& a, const machine::Profile& profile,
 // for does.
 std::unique_ptr<journal::Journal> open_journal(const WriteArgs& a) {
   try {
-    return std::make_unique<journal::Journal>(journal_file(a));
+    return std::make_unique<journal::Journal>(app::journal_file(a.machine));
   } catch (const journal::JournalError& e) {
-    if (!a.journal_path.empty()) throw;
+    if (!a.machine.journal_path.empty()) throw;
     std::fprintf(stderr, "warning: %s; this job is not journaled and could not be resumed\n",
                  e.what());
     return nullptr;
@@ -120,15 +107,13 @@ int stream_journaled(const WriteArgs& a, const machine::Profile& profile,
 
 int run_write(const WriteArgs& a) {
   const std::string input = app::read_text(a.text, a.file);
-  const machine::Profile profile = load_profile(a);
-  if (!a.dry_run && !a.vm && a.port.empty()) {
-    throw std::invalid_argument("say where to write: --port /dev/ttyACM0, --vm, or --dry-run");
-  }
-  if (a.vm && !a.port.empty()) throw std::invalid_argument("--vm and --port exclude each other");
-  if (!a.trace_file.empty() && !a.vm) {
+  const machine::Profile profile = app::machine_profile(a.machine);
+  app::check_machine_choice(
+      a.machine, a.dry_run ? "" : "say where to write: --port /dev/ttyACM0, --vm, or --dry-run");
+  if (!a.trace_file.empty() && !a.machine.vm) {
     throw std::invalid_argument("--trace saves what the virtual machine drew: it needs --vm");
   }
-  if (!a.vm_faults.empty() && !a.vm) {
+  if (!a.vm_faults.empty() && !a.machine.vm) {
     throw std::invalid_argument("--vm-faults makes the virtual machine misbehave: it needs --vm");
   }
   app::WriteVm::check_faults(a.vm_faults);  // a bad spelling is an error before anything is drawn
@@ -159,7 +144,8 @@ int run_write(const WriteArgs& a) {
   }
   for (size_t i = 0; i < n; ++i) app::print_page_plan(jobs[i], text.page_lines[i], n);
   app::PageFiles files{a.ink_file, a.job_file, a.gcode, a.svg, a.servo, a.show_travel, true};
-  files.preview = a.dry_run || !a.vm;  // on a VM run the picture is made from the VM's trace
+  files.preview =
+      a.dry_run || !a.machine.vm;  // on a VM run the picture is made from the VM's trace
   app::save_page_files(files, jobs, profile, size.width_mm, size.height_mm);
   if (a.dry_run) return 0;
   if (a.only_page) jobs = {jobs[static_cast<size_t>(a.only_page - 1)]};
@@ -188,23 +174,20 @@ int run_resume(const WriteArgs& a) {
     throw std::invalid_argument("--resume continues a job from the journal: give it no text");
   }
   if (a.dry_run) throw std::invalid_argument("--resume writes on the machine: not with --dry-run");
-  if (!a.vm && a.port.empty()) {
-    throw std::invalid_argument("say where to continue: --port /dev/ttyACM0 or --vm");
-  }
-  if (a.vm && !a.port.empty()) throw std::invalid_argument("--vm and --port exclude each other");
-  const machine::Profile profile = load_profile(a);
-  journal::Journal jn(journal_file(a));
+  app::check_machine_choice(a.machine, "say where to continue: --port /dev/ttyACM0 or --vm");
+  const machine::Profile profile = app::machine_profile(a.machine);
+  journal::Journal jn(app::journal_file(a.machine));
   jn.settle_orphans();
   const journal::JobEntry entry = pipeline::job_to_resume(jn, a.resume_job, profile);
   std::fprintf(stderr, "resuming %s\n", journal::describe(entry).c_str());
-  if (!a.vm && !app::confirm_homing(entry.id)) return 1;
+  if (!a.machine.vm && !app::confirm_homing(entry.id)) return 1;
   const pipeline::ResumedPages r = pipeline::resume_pages(jn, entry);
   jn.set_state(entry.id, journal::kRunning);
   return stream_journaled(a, profile, r.pages, r.of_pages, r.width_mm, r.height_mm, &jn, entry.id);
 }
 
 int run_discard(const WriteArgs& a) {
-  journal::Journal jn(journal_file(a));
+  journal::Journal jn(app::journal_file(a.machine));
   jn.settle_orphans();
   const journal::JobEntry entry = pipeline::discard_job(jn, a.discard);
   std::fprintf(stderr, "discarded %s\n", journal::describe(entry).c_str());
@@ -217,20 +200,13 @@ const app::CommandRegistration kWrite{app::Command{
       auto a = std::make_shared<WriteArgs>();
       sub.add_option("text", a->text, "the text to write (or --file)");
       sub.add_option("--file,-f", a->file, "read the text from a file ('-': standard input)");
-      sub.add_option("--port", a->port, "serial port of the Pico, e.g. /dev/ttyACM0");
-      sub.add_option("--baud", a->baud, "baud rate (USB CDC ignores it)")->capture_default_str();
-      sub.add_flag("--vm", a->vm, "write on the virtual machine, served on a pseudo-terminal");
-      sub.add_option("--vm-speed", a->vm_speed, "virtual machine speed, times real time")
-          ->capture_default_str()
-          ->check(CLI::PositiveNumber);
+      app::add_machine_options(sub, a->machine, "after the last page");
       sub.add_option("--vm-faults", a->vm_faults,
                      "faults the virtual machine injects, as `penscript vm --faults`: "
                      "drop=P,corrupt=P,dup=P,skip=P,reset-at=S,close-at=S,switch-at=AXIS@S,seed=N");
       sub.add_flag("!--no-shaping", a->shaping,
                    "write each page's ink as laid out: no simplification to the machine's "
                    "resolution, no reordering of the strokes within a line");
-      sub.add_flag("!--no-home-check", a->home_check,
-                   "do not home after the last page to check for lost steps");
       app::add_engine_options(sub, a->engine);
       sub.add_option("--page", a->page, "A5, A4, Letter or machine (its whole area)")
           ->capture_default_str();
@@ -243,8 +219,6 @@ const app::CommandRegistration kWrite{app::Command{
       sub.add_option("--align", a->align, "left, center or right")->capture_default_str();
       sub.add_option("--chars-per-line", a->chars_per_line,
                      "the paper's rule: N characters per line (default: wrap by measured width)");
-      sub.add_option("--profile", a->profile_file,
-                     "machine profile JSON (default: profiles/default.json)");
       sub.add_flag("--dry-run", a->dry_run,
                    "no machine: write the preview (--svg) and G-code (--gcode)");
       sub.add_option("--svg", a->svg,
@@ -257,9 +231,6 @@ const app::CommandRegistration kWrite{app::Command{
                      "save the virtual machine's drawn trace (page mm, JSON)");
       sub.add_option("--job", a->job_file, "save the job in steps (JSON)");
       sub.add_option("--only-page", a->only_page, "write only page N of a longer text");
-      sub.add_option("--journal", a->journal_path,
-                     "the job journal (default: $XDG_DATA_HOME/penscript/journal.db or "
-                     "~/.local/share/penscript/journal.db)");
       sub.add_option("--resume", a->resume_job,
                      "continue the last interrupted job (or job JOB) from the journal: the machine "
                      "homes, then goes on from the first move not completed")
