@@ -3,7 +3,7 @@
 // next to the font engine on the same sentences. Fixed rendering as bench/legibility: black 2 px
 // lines, 40 px line height (3 x-heights), rsvg-convert, `tesseract --psm 13`.
 //   rnn_bench [--model FILE] [--out DIR] [--sentences N] [--biases 0.25,0.75,1.5] [--style S]
-//             [--writer random|N]
+//             [--writer random|N] [--piece-chars N]
 //             [--figures DIR] [--threads 2] [--runs 3] [--runaway-lines 150] [--cer-seeds 1]
 //             [--show-ocr] [--no-ocr] [--speed-only]
 // --speed-only stops after the speed table (bench/rnn/run.sh --baseline-commit runs it in turn with
@@ -85,6 +85,7 @@ int main(int argc, char** argv) {
   std::vector<double> biases = {0.25, 0.75, 1.5};
   size_t sentences = 15;
   size_t runaway_lines = 150;
+  size_t piece_chars = synth::rnn::kPieceChars;  // 0: every line whole
   int threads = 2, runs = 3, cer_seeds = 1;
   bool do_ocr = true, show_ocr = false, speed_only = false;
   for (int i = 1; i < argc; ++i) {
@@ -105,6 +106,8 @@ int main(int argc, char** argv) {
       style = next();
     else if (a == "--writer")
       writer = next();
+    else if (a == "--piece-chars")
+      piece_chars = std::stoul(next());
     else if (a == "--figures")
       figures = next();
     else if (a == "--threads")
@@ -123,7 +126,8 @@ int main(int argc, char** argv) {
       speed_only = true;
     else {
       std::cerr << "usage: rnn_bench [--model FILE] [--out DIR] [--sentences N] [--biases a,b,c] "
-                   "[--style S] [--writer random|N] [--figures DIR] [--threads T] [--runs R] "
+                   "[--style S] [--writer random|N] [--piece-chars N] [--figures DIR] [--threads "
+                   "T] [--runs R] "
                    "[--runaway-lines N] "
                    "[--cer-seeds N] [--show-ocr] [--no-ocr] [--speed-only]\n";
       return 2;
@@ -154,7 +158,7 @@ int main(int argc, char** argv) {
     rnn_bench::print_speed(std::cout, speed);
     if (speed_only) return 0;
     std::cout << std::defaultfloat << std::setprecision(3);
-    auto engine = synth::rnn::make_rnn_engine(model, threads);
+    auto engine = synth::rnn::make_rnn_engine(model, threads, piece_chars);
     synth::rnn::SampleOptions so;
     so.threads = threads;
     if (writer == "random")

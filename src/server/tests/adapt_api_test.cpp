@@ -249,11 +249,13 @@ TEST_F(AdaptApiTest, CaptureStoreAdaptThenTheStyleLoadsAndWrites) {
   EXPECT_FALSE(file.priming.line.offsets.empty());
   // And writes: the Write page's preview with the style, as `penscript write --style mine`; the
   // adapted network and its priming line write otherwise than the base network (a random tiny
-  // network's ink is no handwriting, so only that it moves and differs is checked).
+  // network's ink is no handwriting, so only that it moves and differs is checked). One word of 18
+  // characters, so the engine writes it whole: this tiny network ends a text of 14 characters
+  // (or a piece of a longer line, line_pieces.h) at its first point.
   const json styled =
-      post("/api/preview", {{"text", "abc ba cab abc bca"}, {"engine", "rnn"}, {"style", "mine"}});
+      post("/api/preview", {{"text", "abcbaacababcabbcab"}, {"engine", "rnn"}, {"style", "mine"}});
   const json plain =
-      post("/api/preview", {{"text", "abc ba cab abc bca"}, {"engine", "rnn"}, {"style", "none"}});
+      post("/api/preview", {{"text", "abcbaacababcabbcab"}, {"engine", "rnn"}, {"style", "none"}});
   ASSERT_EQ(styled["pages"].size(), 1u) << styled.dump();
   ASSERT_EQ(plain["pages"].size(), 1u) << plain.dump();
   EXPECT_GT(styled["moves"].get<int>(), 10) << styled.dump();

@@ -6,7 +6,8 @@ find_package(Torch REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(penscript_rnn model_file.cpp network_shape.cpp dataset.cpp corpus_lines.cpp sampler.cpp
-                         rehearsal.cpp resampling.cpp line_ink.cpp style.cpp style_file.cpp style_sample.cpp
+                         rehearsal.cpp resampling.cpp line_ink.cpp line_pieces.cpp
+                         style.cpp style_file.cpp style_sample.cpp
                          adapt_options.cpp adapt_wire.cpp adapt_process.cpp torch_helper.cpp
                          rnn_engine.cpp style_inputs.cpp)
 target_include_directories(penscript_rnn PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -7,12 +7,19 @@
 
 #include "paths/data_dir.h"
 #include "synth/rnn/line_ink.h"
+#include "synth/rnn/line_pieces.h"
 #include "synth/rnn/sampler.h"
 #include "synth/rnn/style.h"
 #include "synth/rnn/style_file.h"
 
 namespace synth::rnn {
 namespace {
+
+// The gap between two pieces of a line (line_pieces.h): about a space of the people's lines.
+constexpr double kPieceGapXHeights = 1.0;
+// Piece k of line i samples from stream i + k * this (Sampler::sample's line_ids): apart from
+// every line's own, whatever the document's length.
+constexpr size_t kPieceStreamStride = size_t(1) << 32;
 
 // `--writer 12`: a training writer's number (digits only, short enough for an int).
 bool is_writer_number(const std::string& s) {
@@ -22,12 +29,13 @@ bool is_writer_number(const std::string& s) {
 
 class RnnEngine : public Engine {
  public:
-  RnnEngine(const std::string& path, int threads)
+  RnnEngine(const std::string& path, int threads, size_t piece_chars)
       : path_(path),
         base_(load(path)),
         sampler_(base_, path),
         resampling_(model_resampling(base_)),
-        threads_(std::max(1, threads)) {}
+        threads_(std::max(1, threads)),
+        piece_chars_(piece_chars) {}
 
   std::string name() const override { return "rnn"; }
 
@@ -84,26 +92,40 @@ class RnnEngine : public Engine {
     so.cancel = options.cancel;
     so.threads = threads_;
 
-    // Blank lines need no network; the others are one batch over the threads.
+    // Blank lines need no network; the others, in pieces of whole words (line_pieces.h), are
+    // one batch over the threads. A piece's random stream is set by its line and its place in
+    // it.
     std::vector<std::string> texts;
-    std::vector<size_t> ids;
-    for (size_t i = 0; i < lines.size(); ++i)
-      if (lines[i].find_first_not_of(' ') != std::string::npos) {
-        texts.push_back(lines[i]);
-        ids.push_back(i);
+    std::vector<size_t> ids, line_of;
+    for (size_t i = 0; i < lines.size(); ++i) {
+      if (lines[i].find_first_not_of(' ') == std::string::npos) continue;
+      const std::vector<std::string> pieces = split_into_pieces(lines[i], piece_chars_);
+      for (size_t k = 0; k < pieces.size(); ++k) {
+        texts.push_back(pieces[k]);
+        ids.push_back(i + k * kPieceStreamStride);  // the first piece: the line's own stream
+        line_of.push_back(i);
       }
-    std::vector<SampledLine> sampled(lines.size());
+    }
+    std::vector<std::vector<ink::Ink>> pieces(lines.size());
     if (!texts.empty()) {
-      auto out = sampler->sample(texts, so, priming, ids);
-      for (size_t j = 0; j < ids.size(); ++j) sampled[ids[j]] = std::move(out[j]);
+      const auto sampled = sampler->sample(texts, so, priming, ids);
+      for (size_t j = 0; j < texts.size(); ++j) {
+        ink::Ink ink = offsets_to_ink(sampled[j].offsets, options.x_height_mm, texts[j],
+                                      resampling_.points_per_second);
+        place_on_baseline(ink, options.x_height_mm);
+        pieces[line_of[j]].push_back(std::move(ink));
+      }
     }
 
     std::vector<ink::Ink> out;
     for (size_t i = 0; i < lines.size(); ++i) {
-      ink::Ink ink = offsets_to_ink(sampled[i].offsets, options.x_height_mm, lines[i],
-                                    resampling_.points_per_second);
-      place_on_baseline(ink, options.x_height_mm);
-      out.push_back(std::move(ink));
+      if (pieces[i].size() == 1) {
+        pieces[i][0].text = lines[i];
+        out.push_back(std::move(pieces[i][0]));
+      } else {
+        out.push_back(join_pieces(pieces[i], kPieceGapXHeights * options.x_height_mm,
+                                  options.x_height_mm, lines[i]));
+      }
     }
     return out;
   }
@@ -151,6 +173,7 @@ class RnnEngine : public Engine {
   Sampler sampler_;
   Resampling resampling_;  // how the network's training lines were sampled
   int threads_;
+  size_t piece_chars_;
   std::mutex styles_mutex_;
   std::map<std::string, std::pair<std::filesystem::file_time_type, std::shared_ptr<const Styled>>>
       styles_;
@@ -166,8 +189,9 @@ std::unique_ptr<Engine> make_rnn_engine() {
   return make_rnn_engine(default_model_path());
 }
 
-std::unique_ptr<Engine> make_rnn_engine(const std::string& model_path, int threads) {
-  return std::make_unique<RnnEngine>(model_path, threads);
+std::unique_ptr<Engine> make_rnn_engine(const std::string& model_path, int threads,
+                                        size_t piece_chars) {
+  return std::make_unique<RnnEngine>(model_path, threads, piece_chars);
 }
 
 }  // namespace synth::rnn

@@ -1,6 +1,7 @@
 // The network as a handwriting engine (synth/engine.h): loads the shipped model
 // (data_dir()/models/handwriting.psrnn) or a given file, and writes lines as one batch.
 #pragma once
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -11,9 +12,17 @@ namespace synth::rnn {
 // The shipped model's path: paths::data_dir() + "/models/handwriting.psrnn".
 std::string default_model_path();
 
+// Lines longer than this are written in pieces of whole words of at most this many characters
+// (line_pieces.h). Chosen on bench/rnn's tuning sentences and the valid writers
+// (docs/benchmarks.md, "Long lines in pieces"): on the UNIPEN network primed with a person's line,
+// CER 38.8 % -> 26.0 % at bias 1.5 with 16, and told from the valid writers' lines 0.62 -> 0.59;
+// the font-trained network's CER unchanged.
+constexpr size_t kPieceChars = 16;
+
 // Throws ModelError (a std::runtime_error) with a clear message if the model file is missing, of
-// another version, or does not match its sizes.
+// another version, or does not match its sizes. `piece_chars` 0 writes every line whole.
 std::unique_ptr<Engine> make_rnn_engine();
-std::unique_ptr<Engine> make_rnn_engine(const std::string& model_path, int threads = 2);
+std::unique_ptr<Engine> make_rnn_engine(const std::string& model_path, int threads = 2,
+                                        size_t piece_chars = kPieceChars);
 
 }  // namespace synth::rnn

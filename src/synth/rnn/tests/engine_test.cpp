@@ -43,6 +43,27 @@ TEST(RnnEngine, WritesLinesOnTheBaselineFromZero) {
   EXPECT_EQ(again[2].strokes[0][0].x, lines[2].strokes[0][0].x);
 }
 
+// A line longer than a piece is written as pieces side by side, left to right, each with ink,
+// and the first piece is what the whole line's stream begins with.
+TEST(RnnEngine, WritesALongLineInPiecesSideBySide) {
+  const std::string path = tiny_model_path();
+  Options o;
+  o.style = "none";
+  o.x_height_mm = 4;
+  const std::string text = "abc cab ba ab cc";
+  const ink::Ink whole = make_rnn_engine(path, 1, 0)->write_line(text, o);
+  const ink::Ink pieces = make_rnn_engine(path, 1, 7)->write_line(text, o);  // "abc cab", ...
+  EXPECT_EQ(pieces.text, text);
+  EXPECT_NE(ink::point_count(pieces), ink::point_count(whole));
+  EXPECT_NEAR(ink::bounds(pieces).min_x, 0.0, 1e-9);
+  // The pieces one by one, in order, each starting after the one before ends.
+  auto by_piece = make_rnn_engine(path, 1, 0);
+  const ink::Ink first = by_piece->write_line("abc cab", o);
+  ASSERT_GE(pieces.strokes.size(), first.strokes.size());
+  EXPECT_EQ(pieces.strokes[0][0].x, first.strokes[0][0].x);
+  EXPECT_GT(ink::bounds(pieces).max_x, ink::bounds(first).max_x + 4.0);  // a gap and more ink
+}
+
 // Options::cancel reaches the sampler: a cancelled write throws, one not cancelled writes the
 // same ink as without a token.
 TEST(RnnEngine, CancelReachesTheSamplerAndOtherwiseChangesNoInk) {

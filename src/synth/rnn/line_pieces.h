@@ -1,0 +1,25 @@
+// Long lines written in pieces. The network loses its size along a long line: unprimed, the
+// words after the first 20 or so characters come out smaller and smaller until they are
+// scrawls (docs/benchmarks.md, "Human-likeness"). So the engine writes a long line as pieces of
+// whole words, each sampled from the same style and priming, and sets them side by side with a
+// word's gap between them, as a person's pen lifts between words.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "ink/ink.h"
+
+namespace synth::rnn {
+
+// `text` split at spaces into pieces of at most `max_chars` characters each; a word longer than
+// that is a piece of its own. The spaces split at are dropped (join_pieces() puts a gap there);
+// other spaces stay in their piece. 0 = one piece, the whole text.
+std::vector<std::string> split_into_pieces(const std::string& text, size_t max_chars);
+
+// The pieces' ink, each starting at x = 0 with its baseline at y = 0, as one line: every piece
+// `gap_mm` after the right edge of the one before. Time stamps, when the pieces have them, go on
+// from the previous piece's last point after the pause of a jump of `gap_mm`.
+ink::Ink join_pieces(const std::vector<ink::Ink>& pieces, double gap_mm, double x_height_mm,
+                     const std::string& text);
+
+}  // namespace synth::rnn
