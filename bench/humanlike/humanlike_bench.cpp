@@ -2,7 +2,7 @@
 // honestly"): network model files, the font engine, and the UNIPEN corpus's test writers.
 //   humanlike_bench [--models [LABEL=]FILE,...] [--corpus DIR] [--lines N] [--seed S] [--out DIR]
 //                   [--biases 0.25,0.75,1.5] [--bias B] [--style S] [--sentences FILE]
-//                   [--figures DIR] [--no-ocr]
+//                   [--figures DIR] [--no-ocr] [--split test|valid]
 // What each number means: docs/benchmarks.md, "Human-likeness".
 #include <sys/stat.h>
 
@@ -37,6 +37,7 @@ struct Args {
   std::vector<std::string> models;
   std::string corpus = "out/unipen-corpus", out = "/tmp/humanlike-bench", figures, style;
   std::string sentences = HUMANLIKE_SENTENCES;
+  std::string people_split = "test";  // whose lines are people's: the test writers, or valid (tuning)
   size_t lines = 60;
   uint64_t seed = 1;
   std::vector<double> biases = {0.25, 0.75, 1.5};
@@ -80,6 +81,11 @@ Args parse(int argc, char** argv) {
       a.bias = std::stod(next());
     else if (k == "--no-ocr")
       a.ocr = false;
+    else if (k == "--split") {
+      a.people_split = next();
+      if (a.people_split != "test" && a.people_split != "valid")
+        throw std::invalid_argument("--split is test (evaluation) or valid (tuning)");
+    }
     else if (k == "--biases") {
       a.biases.clear();
       for (const std::string& b : split(next())) a.biases.push_back(std::stod(b));
@@ -266,7 +272,7 @@ int main(int argc, char** argv) {
         std::cout << s.name << ": " << s.model << ", step " << s.step << ", valid " << s.valid_nats
                   << " nats/point\n";
 
-    // People: the test writers' lines that every source can write, up to 64 characters (what the
+    // People: the test (or, to tune, the valid) writers' lines that every source can write, up to 64 characters (what the
     // networks were trained on).
     const auto writable = [&](const std::string& text) {
       for (const Source& s : sources)
@@ -274,7 +280,7 @@ int main(int argc, char** argv) {
       return true;
     };
     const std::vector<Line> people =
-        pick_lines(synth::corpus::read_corpus(a.corpus + "/test.jsonl"), a.lines, 64,
+        pick_lines(synth::corpus::read_corpus(a.corpus + "/" + a.people_split + ".jsonl"), a.lines, 64,
                    meta.rate_hz > 0 ? meta.rate_hz : 40, a.seed, writable);
     report["lines"] = people.size();
 
