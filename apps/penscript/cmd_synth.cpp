@@ -1,5 +1,5 @@
-// penscript synth "text" [engine options: --engine --seed --style --bias --temperature --x-height]
-//                 -o out.json|out.svg
+// penscript synth "text" | --file FILE [engine options: --engine --seed --style --bias
+//                 --temperature --x-height] -o out.json|out.svg
 // Writes text as handwriting ink with one engine (lines split at "\n", stacked one under another).
 #include <iostream>
 #include <sstream>
@@ -8,6 +8,7 @@
 #include "engine_options.h"
 #include "ink/ink_json.h"
 #include "ink/ink_svg.h"
+#include "output_files.h"
 #include "synth/engine.h"
 #ifdef __has_include
 #if __has_include("synth/font/font_library.h")
@@ -19,7 +20,7 @@
 namespace {
 
 struct SynthArgs {
-  std::string text;
+  std::string text, file;
   app::EngineArgs engine;
   std::string out;
   double line_pitch = 0;  // mm between baselines; 0 -> 4 x-heights
@@ -30,7 +31,8 @@ std::vector<std::string> split_lines(const std::string& text) {
   std::vector<std::string> lines;
   std::string cur;
   for (size_t i = 0; i < text.size(); ++i) {
-    // A literal backslash-n from a shell argument also breaks the line.
+    // A literal backslash-n from a shell argument also breaks the line; a file's CRLF is one break.
+    if (text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') continue;
     if (text[i] == '\n' || (text[i] == '\\' && i + 1 < text.size() && text[i + 1] == 'n')) {
       lines.push_back(cur);
       cur.clear();
@@ -39,7 +41,8 @@ std::vector<std::string> split_lines(const std::string& text) {
       cur += text[i];
     }
   }
-  lines.push_back(cur);
+  // A file's last line ends in a newline, which starts no line of its own.
+  if (!cur.empty() || lines.empty()) lines.push_back(cur);
   return lines;
 }
 
@@ -60,12 +63,15 @@ int run_synth(const SynthArgs& a) {
   if (!ends_with(a.out, ".json") && !ends_with(a.out, ".svg")) {
     throw std::invalid_argument("the output must end in .json or .svg: " + a.out);
   }
+  const std::string text = app::read_text(a.text, a.file);
+  if (text.find_first_not_of(" \r\n") == std::string::npos)
+    throw std::invalid_argument("no text to write: give it, or --file FILE");
   const synth::Options opt = app::engine_options(a.engine);
   auto engine = synth::make_engine(app::engine_name(a.engine));
-  std::vector<ink::Ink> lines = engine->write_lines(split_lines(a.text), opt);
+  std::vector<ink::Ink> lines = engine->write_lines(split_lines(text), opt);
   const double pitch = a.line_pitch > 0 ? a.line_pitch : 4 * opt.x_height_mm;
   ink::Ink page;
-  page.text = a.text;
+  page.text = text;
   for (size_t i = 0; i < lines.size(); ++i) {
     ink::translate(lines[i], 0, pitch * static_cast<double>(i));
     for (auto& s : lines[i].strokes) page.strokes.push_back(std::move(s));
@@ -83,7 +89,9 @@ int run_synth(const SynthArgs& a) {
 app::CommandRegistration reg{
     {"synth", "write text as handwriting ink (JSON or SVG)", [](CLI::App& sub) {
        auto a = std::make_shared<SynthArgs>();
-       sub.add_option("text", a->text, "the text; \\n starts a new line");
+       sub.add_option("text", a->text, "the text; \\n starts a new line (or --file)");
+       sub.add_option("--file,-f", a->file,
+                      "read the text from a file, a line of ink per line ('-': standard input)");
        app::add_engine_options(sub, a->engine);
        sub.add_option("--line-pitch", a->line_pitch, "mm between lines (4 x-heights)");
        sub.add_option("-o,--output", a->out, "out.json or out.svg");
