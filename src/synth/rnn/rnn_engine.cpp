@@ -1,6 +1,7 @@
 #include "synth/rnn/rnn_engine.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -182,6 +183,7 @@ class RnnEngine : public Engine {
 }  // namespace
 
 std::string default_model_path() {
+  if (const char* env = std::getenv("PENSCRIPT_MODEL"); env && *env) return env;
   return paths::data_dir() + "/models/handwriting.psrnn";
 }
 

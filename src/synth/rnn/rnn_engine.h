@@ -9,7 +9,8 @@
 
 namespace synth::rnn {
 
-// The shipped model's path: paths::data_dir() + "/models/handwriting.psrnn".
+// The network the engine loads: $PENSCRIPT_MODEL when set (another network, e.g. one in
+// training), else the shipped model, paths::data_dir() + "/models/handwriting.psrnn".
 std::string default_model_path();
 
 // Lines longer than this are written in pieces of whole words of at most this many characters

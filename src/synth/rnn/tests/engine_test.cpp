@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "synth/rnn/model_file.h"
 #include "synth/rnn/rnn_engine.h"
 #include "synth/rnn/tests/synthetic.h"
@@ -62,6 +64,20 @@ TEST(RnnEngine, WritesALongLineInPiecesSideBySide) {
   ASSERT_GE(pieces.strokes.size(), first.strokes.size());
   EXPECT_EQ(pieces.strokes[0][0].x, first.strokes[0][0].x);
   EXPECT_GT(ink::bounds(pieces).max_x, ink::bounds(first).max_x + 4.0);  // a gap and more ink
+}
+
+TEST(RnnEngine, PenscriptModelNamesAnotherNetwork) {
+  const std::string shipped = default_model_path();
+  const std::string path = tiny_model_path();
+  ::setenv("PENSCRIPT_MODEL", path.c_str(), 1);
+  EXPECT_EQ(default_model_path(), path);
+  Options o;
+  o.style = "none";
+  EXPECT_FALSE(make_rnn_engine()->write_line("abc", o).strokes.empty());
+  ::setenv("PENSCRIPT_MODEL", "", 1);  // empty: as unset
+  EXPECT_EQ(default_model_path(), shipped);
+  ::unsetenv("PENSCRIPT_MODEL");
+  EXPECT_EQ(default_model_path(), shipped);
 }
 
 // Options::cancel reaches the sampler: a cancelled write throws, one not cancelled writes the
