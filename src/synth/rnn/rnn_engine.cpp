@@ -157,10 +157,15 @@ class RnnEngine : public Engine {
   }
 
   static ModelFile load(const std::string& path) {
-    if (!std::filesystem::exists(path))
+    if (!std::filesystem::exists(path)) {
+      const char* named = std::getenv("PENSCRIPT_MODEL");
+      if (named && path == named)
+        throw ModelError("the handwriting network " + path +
+                         " that PENSCRIPT_MODEL names is missing; unset it for the shipped one");
       throw ModelError("the handwriting network " + path +
                        " is missing; train one with `penscript train` (docs/training.md) or set "
                        "PENSCRIPT_DATA to a folder with models/handwriting.psrnn");
+    }
     return load_model_file(path);
   }
   static std::string quoted(const std::string& chars) {
