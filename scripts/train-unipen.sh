@@ -61,5 +61,5 @@ fi
 export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE
 exec "$PENSCRIPT" train --corpus "$CORPUS" -o "$MODEL" --checkpoint "$MODEL.ckpt" \
   --log "$MODEL.log.csv" "${START[@]}" --steps "$STEPS" --batch 16 --seed 1 \
-  --lr 0.0003 --lr-from 10000:0.0001 --clip 3 --threads 1 --checkpoint-minutes 3 --validate-every 200 --valid-lines 256 \
+  --lr 0.0003 --lr-from 10000:0.0001 --lr-from 17000:0.00003 --clip 3 --threads 1 --checkpoint-minutes 3 --validate-every 200 --valid-lines 256 \
   --spacing 0 --max-points 800 --max-chars 64
