@@ -37,7 +37,8 @@ struct Args {
   std::vector<std::string> models;
   std::string corpus = "out/unipen-corpus", out = "/tmp/humanlike-bench", figures, style;
   std::string sentences = HUMANLIKE_SENTENCES;
-  std::string people_split = "test";  // whose lines are people's: the test writers, or valid (tuning)
+  std::string people_split =
+      "test";  // whose lines are people's: the test writers, or valid (tuning)
   size_t lines = 60;
   uint64_t seed = 1;
   std::vector<double> biases = {0.25, 0.75, 1.5};
@@ -85,8 +86,7 @@ Args parse(int argc, char** argv) {
       a.people_split = next();
       if (a.people_split != "test" && a.people_split != "valid")
         throw std::invalid_argument("--split is test (evaluation) or valid (tuning)");
-    }
-    else if (k == "--biases") {
+    } else if (k == "--biases") {
       a.biases.clear();
       for (const std::string& b : split(next())) a.biases.push_back(std::stod(b));
     } else {
@@ -272,16 +272,16 @@ int main(int argc, char** argv) {
         std::cout << s.name << ": " << s.model << ", step " << s.step << ", valid " << s.valid_nats
                   << " nats/point\n";
 
-    // People: the test (or, to tune, the valid) writers' lines that every source can write, up to 64 characters (what the
-    // networks were trained on).
+    // People: the test (or, to tune, the valid) writers' lines that every source can write, up to
+    // 64 characters (what the networks were trained on).
     const auto writable = [&](const std::string& text) {
       for (const Source& s : sources)
         if (!s.engine->unsupported(text).empty()) return false;
       return true;
     };
     const std::vector<Line> people =
-        pick_lines(synth::corpus::read_corpus(a.corpus + "/" + a.people_split + ".jsonl"), a.lines, 64,
-                   meta.rate_hz > 0 ? meta.rate_hz : 40, a.seed, writable);
+        pick_lines(synth::corpus::read_corpus(a.corpus + "/" + a.people_split + ".jsonl"), a.lines,
+                   64, meta.rate_hz > 0 ? meta.rate_hz : 40, a.seed, writable);
     report["lines"] = people.size();
 
     synth::Options o;
