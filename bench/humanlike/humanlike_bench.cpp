@@ -210,7 +210,7 @@ json measure_legibility(std::vector<Source>& sources, const std::vector<std::str
 // lines are rows of symbols), by its writer and each source. Returns the SVG's path.
 std::string save_picture(const std::vector<Line>& people, const std::vector<Source>& sources,
                          const std::vector<std::vector<Line>>& generated, double xh,
-                         const std::string& dir) {
+                         const std::string& dir, const std::string& whose) {
   const auto wordy = [](const std::string& t) {
     const auto letters = std::count_if(t.begin(), t.end(),
                                        [](unsigned char c) { return std::isalpha(c) || c == ' '; });
@@ -223,7 +223,7 @@ std::string save_picture(const std::vector<Line>& people, const std::vector<Sour
       break;
     }
   std::vector<ink::Ink> rows = {people[pick].ink};
-  std::vector<std::string> labels = {"a test writer (UNIPEN writer " +
+  std::vector<std::string> labels = {"a " + whose + " writer (UNIPEN writer " +
                                      std::to_string(people[pick].writer) + ")"};
   for (size_t k = 0; k < sources.size(); ++k) {
     rows.push_back(generated[k][pick].ink);
@@ -292,7 +292,7 @@ int main(int argc, char** argv) {
     report["humanlike"] = measure_likeness(people, sources, o, a.seed, generated);
     report["legibility"] = measure_legibility(sources, sentences, people, a, o);
     if (!a.figures.empty() && !people.empty())
-      report["figure"] = save_picture(people, sources, generated, xh, a.figures);
+      report["figure"] = save_picture(people, sources, generated, xh, a.figures, a.people_split);
     for (const Source& s : sources)
       report["sources"].push_back(
           {{"name", s.name}, {"model", s.model}, {"step", s.step}, {"valid_nats", s.valid_nats}});

@@ -30,6 +30,42 @@ std::vector<std::string> split_into_pieces(const std::string& text, size_t max_c
   return pieces;
 }
 
+std::vector<double> word_gaps(const ink::Ink& ink, size_t spaces) {
+  std::vector<std::pair<double, double>> extents;
+  for (const ink::Stroke& s : ink.strokes) {
+    if (s.empty()) continue;
+    double lo = s.front().x, hi = s.front().x;
+    for (const ink::Point& p : s) {
+      lo = std::min(lo, p.x);
+      hi = std::max(hi, p.x);
+    }
+    extents.emplace_back(lo, hi);
+  }
+  std::sort(extents.begin(), extents.end());
+  std::vector<double> gaps;
+  double right = 0;
+  for (size_t i = 0; i < extents.size(); ++i) {
+    if (i > 0 && extents[i].first > right) gaps.push_back(extents[i].first - right);
+    right = i == 0 ? extents[i].second : std::max(right, extents[i].second);
+  }
+  std::sort(gaps.rbegin(), gaps.rend());
+  if (gaps.size() > spaces) gaps.resize(spaces);
+  return gaps;
+}
+
+double piece_gap(const std::vector<std::vector<ink::Ink>>& lines_of_pieces, double fallback_mm) {
+  std::vector<double> gaps;
+  for (const std::vector<ink::Ink>& pieces : lines_of_pieces) {
+    for (const ink::Ink& piece : pieces) {
+      const size_t spaces = size_t(std::count(piece.text.begin(), piece.text.end(), ' '));
+      for (double g : word_gaps(piece, spaces)) gaps.push_back(g);
+    }
+  }
+  if (gaps.empty()) return fallback_mm;
+  std::nth_element(gaps.begin(), gaps.begin() + long(gaps.size() / 2), gaps.end());
+  return gaps[gaps.size() / 2];
+}
+
 ink::Ink join_pieces(const std::vector<ink::Ink>& pieces, double gap_mm, double x_height_mm,
                      const std::string& text) {
   ink::Ink line;

@@ -16,8 +16,9 @@
 namespace synth::rnn {
 namespace {
 
-// The gap between two pieces of a line (line_pieces.h): about a space of the people's lines.
-constexpr double kPieceGapXHeights = 1.0;
+// The gap between two pieces of a line when no piece has two words to measure the hand's own
+// spacing by (line_pieces.h): the median word gap of the valid writers' lines, 1.1 x-heights.
+constexpr double kPieceGapXHeights = 1.1;
 // Piece k of line i samples from stream i + k * this (Sampler::sample's line_ids): apart from
 // every line's own, whatever the document's length.
 constexpr size_t kPieceStreamStride = size_t(1) << 32;
@@ -118,14 +119,15 @@ class RnnEngine : public Engine {
       }
     }
 
+    // One gap for the whole document, from the words the network spaced itself.
+    const double gap_mm = piece_gap(pieces, kPieceGapXHeights * options.x_height_mm);
     std::vector<ink::Ink> out;
     for (size_t i = 0; i < lines.size(); ++i) {
       if (pieces[i].size() == 1) {
         pieces[i][0].text = lines[i];
         out.push_back(std::move(pieces[i][0]));
       } else {
-        out.push_back(join_pieces(pieces[i], kPieceGapXHeights * options.x_height_mm,
-                                  options.x_height_mm, lines[i]));
+        out.push_back(join_pieces(pieces[i], gap_mm, options.x_height_mm, lines[i]));
       }
     }
     return out;

@@ -61,5 +61,28 @@ TEST(LinePieces, JoinsPiecesAGapApartWithTheirTimesGoingOn) {
     for (const ink::Point& p : s) EXPECT_EQ(p.t, 0);
 }
 
+// Three words of two strokes each; the strokes of a word overlap or nearly touch.
+ink::Ink three_words() {
+  ink::Ink ink;
+  ink.text = "ab cd ef";
+  ink.strokes = {{{0, 0, 0}, {2, 0, 0}},   {{1.5, 0, 0}, {3, 0, 0}},     // "ab": 0-3
+                 {{6, 0, 0}, {7, 0, 0}},   {{7.2, 0, 0}, {9, 0, 0}},     // "cd": 6-9, a 0.2 gap
+                 {{11, 0, 0}, {12, 0, 0}}, {{12.1, 0, 0}, {14, 0, 0}}};  // "ef": 11-14
+  return ink;
+}
+
+TEST(LinePieces, MeasuresTheWordGapsOfTheInkItself) {
+  const std::vector<double> gaps = word_gaps(three_words(), 2);
+  ASSERT_EQ(gaps.size(), 2u);  // the two widest: between words, not the 0.2 and 0.1 inside them
+  EXPECT_DOUBLE_EQ(gaps[0], 3.0);
+  EXPECT_DOUBLE_EQ(gaps[1], 2.0);
+  EXPECT_EQ(word_gaps(three_words(), 9).size(), 4u);  // no more gaps than there are
+  // Between pieces: the median of the pieces' word gaps; without two words in any, the fallback.
+  ink::Ink one_word = piece(0, 4, 0, 0);
+  one_word.text = "abcd";
+  EXPECT_DOUBLE_EQ(piece_gap({{three_words(), one_word}, {three_words()}}, 1.1), 3.0);
+  EXPECT_DOUBLE_EQ(piece_gap({{one_word, one_word}}, 1.1), 1.1);
+}
+
 }  // namespace
 }  // namespace synth::rnn
