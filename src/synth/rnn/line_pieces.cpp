@@ -13,15 +13,9 @@ std::vector<std::string> split_into_pieces(const std::string& text, size_t max_c
   while (text.size() - start > max_chars) {
     // The last space that ends a piece of at most max_chars with some ink in it, else the first
     // space after a word too long for a piece.
-    size_t cut = std::string::npos;
     const size_t first_ink = text.find_first_not_of(' ', start);
-    for (size_t i = start + max_chars; i > first_ink && i >= start; --i) {
-      if (text[i] == ' ') {
-        cut = i;
-        break;
-      }
-    }
-    if (cut == std::string::npos) cut = text.find(' ', first_ink);
+    size_t cut = text.rfind(' ', start + max_chars);
+    if (cut == std::string::npos || cut <= first_ink) cut = text.find(' ', first_ink);
     if (cut == std::string::npos) break;
     pieces.push_back(text.substr(start, cut - start));
     start = cut + 1;
@@ -75,24 +69,22 @@ ink::Ink join_pieces(const std::vector<ink::Ink>& pieces, double gap_mm, double 
     for (const ink::Stroke& s : piece.strokes)
       for (const ink::Point& p : s) timed = timed || p.t > 0;
   double right = 0, last_t = 0;
-  bool any = false;
   for (const ink::Ink& piece : pieces) {
     const ink::Box box = ink::bounds(piece);
     if (box.empty) continue;
-    const double dx = any ? right + gap_mm - box.min_x : -box.min_x;
-    const double dt = any && timed ? last_t + pen_up_seconds(gap_mm / x_height_mm) : 0;
+    const bool first = line.strokes.empty();
+    const double dx = first ? -box.min_x : right + gap_mm - box.min_x;
+    const double dt = !first && timed ? last_t + pen_up_seconds(gap_mm / x_height_mm) : 0;
     for (const ink::Stroke& s : piece.strokes) {
       ink::Stroke moved = s;
       for (ink::Point& p : moved) {
         p.x += dx;
         p.t += dt;
+        last_t = std::max(last_t, p.t);
       }
       line.strokes.push_back(std::move(moved));
     }
     right = box.max_x + dx;
-    for (const ink::Stroke& s : line.strokes)
-      for (const ink::Point& p : s) last_t = std::max(last_t, p.t);
-    any = true;
   }
   return line;
 }
