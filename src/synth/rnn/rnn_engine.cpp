@@ -23,6 +23,12 @@ constexpr double kPieceGapXHeights = 1.1;
 // every line's own, whatever the document's length.
 constexpr size_t kPieceStreamStride = size_t(1) << 32;
 
+// The network $PENSCRIPT_MODEL names, or "" when it is unset or empty.
+std::string model_from_environment() {
+  const char* env = std::getenv("PENSCRIPT_MODEL");
+  return env ? env : "";
+}
+
 // `--writer 12`: a training writer's number (digits only, short enough for an int).
 bool is_writer_number(const std::string& s) {
   return !s.empty() && s.size() <= 6 &&
@@ -160,8 +166,7 @@ class RnnEngine : public Engine {
 
   static ModelFile load(const std::string& path) {
     if (!std::filesystem::exists(path)) {
-      const char* named = std::getenv("PENSCRIPT_MODEL");
-      if (named && path == named)
+      if (!path.empty() && path == model_from_environment())
         throw ModelError("the handwriting network " + path +
                          " that PENSCRIPT_MODEL names is missing; unset it for the shipped one");
       throw ModelError("the handwriting network " + path +
@@ -190,8 +195,8 @@ class RnnEngine : public Engine {
 }  // namespace
 
 std::string default_model_path() {
-  if (const char* env = std::getenv("PENSCRIPT_MODEL"); env && *env) return env;
-  return paths::data_dir() + "/models/handwriting.psrnn";
+  const std::string named = model_from_environment();
+  return named.empty() ? paths::data_dir() + "/models/handwriting.psrnn" : named;
 }
 
 std::unique_ptr<Engine> make_rnn_engine() {
