@@ -161,10 +161,7 @@ int main(int argc, char** argv) {
     auto engine = synth::rnn::make_rnn_engine(model, threads, piece_chars);
     synth::rnn::SampleOptions so;
     so.threads = threads;
-    if (writer == "random")
-      so.style = synth::rnn::random_writer(sampler.info(), 1);
-    else if (!writer.empty())
-      so.style = synth::rnn::training_writer(file, std::stoi(writer));
+    so.style = synth::rnn::writer_style(file, sampler.info(), writer, 1);  // as the engine
 
     // Runaway share per bias: the sentences again and again, each line its own random stream.
     std::vector<std::string> many;

@@ -29,12 +29,6 @@ std::string model_from_environment() {
   return env ? env : "";
 }
 
-// `--writer 12`: a training writer's number (digits only, short enough for an int).
-bool is_writer_number(const std::string& s) {
-  return !s.empty() && s.size() <= 6 &&
-         std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
-
 class RnnEngine : public Engine {
  public:
   RnnEngine(const std::string& path, int threads, size_t piece_chars)
@@ -85,15 +79,8 @@ class RnnEngine : public Engine {
     }
     const Priming* priming = style.line.offsets.empty() ? nullptr : &style;
     SampleOptions so;
-    if (styled) so.style = styled->style_vector;
-    if (options.writer == "random")
-      so.style = random_writer(sampler->info(), options.writer_seed);
-    else if (is_writer_number(options.writer))
-      so.style = training_writer(base_, std::stoi(options.writer));
-    else if (!options.writer.empty())
-      throw std::invalid_argument("unknown writer '" + options.writer +
-                                  "': random, a training writer's number, or none for the "
-                                  "style's or the average writer");
+    so.style = writer_style(base_, sampler->info(), options.writer, options.writer_seed);
+    if (so.style.empty() && styled) so.style = styled->style_vector;
     so.bias = options.bias;
     so.temperature = options.temperature;
     so.seed = options.seed;

@@ -88,6 +88,19 @@ std::vector<float> training_writer(const ModelFile& model, int writer) {
                             t.data.begin() + long((at + 1) * width));
 }
 
+std::vector<float> writer_style(const ModelFile& model, const ModelInfo& info,
+                                const std::string& writer, uint64_t seed) {
+  if (writer.empty()) return {};
+  if (writer == "random") return random_writer(info, seed);
+  // A training writer's number: digits only, short enough for an int.
+  if (writer.size() <= 6 &&
+      std::all_of(writer.begin(), writer.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return training_writer(model, std::stoi(writer));
+  throw std::invalid_argument("unknown writer '" + writer +
+                              "': random, a training writer's number, or none for the "
+                              "style's or the average writer");
+}
+
 struct Sampler::Impl {
   ModelInfo info;
   Eigen::Index h = 0, a = 0, k = 0, m = 0, layers = 0;

@@ -55,6 +55,12 @@ std::vector<float> random_writer(const ModelInfo& info, uint64_t seed);
 // std::invalid_argument for a network without style inputs or a writer it did not train on.
 std::vector<float> training_writer(const ModelFile& model, int writer);
 
+// Options::writer as a style vector: "random" (random_writer() by `seed`), a training writer's
+// number (training_writer()), or "" for none (empty: the style's own or the average writer).
+// Throws std::invalid_argument for anything else, naming what is accepted.
+std::vector<float> writer_style(const ModelFile& model, const ModelInfo& info,
+                                const std::string& writer, uint64_t seed);
+
 // Handwriting to imitate (Graves 5.5): the network first reads these offsets (x-heights, as a
 // Line) with their text, then writes the requested text in the same hand.
 struct Priming {
