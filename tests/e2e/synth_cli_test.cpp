@@ -1,12 +1,12 @@
 // penscript synth from the command line: the text given, or read from a file or standard input.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "command_run.h"
 #include "ink/ink_json.h"
+#include "temp_dir.h"
 
 namespace {
 
@@ -14,16 +14,12 @@ namespace fs = std::filesystem;
 
 class SynthCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("penscript-synth-cli-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   e2e::CommandRun synth(const std::string& args) {
     return e2e::run_logged(std::string(PENSCRIPT_BIN) + " synth --engine font " + args,
                            dir_ / "log.txt");
   }
-  fs::path dir_;
+  e2e::TempDir tmp_{"penscript-synth-cli"};
+  const fs::path dir_ = tmp_.path();
 };
 
 TEST_F(SynthCli, ReadsTheTextFromAFileLineByLine) {

@@ -1,6 +1,5 @@
 // penscript write without a machine: the dry run's files, and the errors a user meets first.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -9,6 +8,7 @@
 
 #include "command_run.h"
 #include "ink/ink_json.h"
+#include "temp_dir.h"
 
 namespace {
 
@@ -22,12 +22,8 @@ CommandRun penscript(const std::string& args, const fs::path& dir) {
 
 class WriteCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("penscript-write-cli-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  e2e::TempDir tmp_{"penscript-write-cli"};
+  const fs::path dir_ = tmp_.path();
 };
 
 TEST_F(WriteCli, DryRunWritesPreviewGcodeAndJob) {

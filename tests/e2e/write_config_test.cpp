@@ -15,6 +15,7 @@
 #include "command_run.h"
 #include "line_reader.h"
 #include "link/posix_io.h"
+#include "temp_dir.h"
 
 namespace {
 
@@ -51,15 +52,12 @@ using e2e::CommandRun;
 class WriteConfig : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("penscript-write-config-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
     ASSERT_EQ(vm_.start({PENSCRIPT_BIN, "vm", "--speed", "1000", "--start", "12,15,4"}), "");
     // Generous: the full binary (libtorch, ASan) can take many seconds to start when loaded.
     const std::string first = vm_.read_line(90);
     ASSERT_EQ(first.rfind("serial: /dev/pts/", 0), 0u) << "first line: " << first;
     pty_ = first.substr(8);
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // The default profile with `changes` merged in, as a file.
   std::string profile(const nlohmann::json& changes) {
@@ -78,7 +76,8 @@ class WriteConfig : public ::testing::Test {
                            dir_ / "log.txt");
   }
 
-  fs::path dir_;
+  e2e::TempDir tmp_{"penscript-write-config"};
+  const fs::path dir_ = tmp_.path();
   e2e::ChildProcess vm_;
   std::string pty_;
   int profiles_ = 0;

@@ -18,6 +18,7 @@
 #include "ink/deviation.h"
 #include "ink/ink_json.h"
 #include "journal/journal.h"
+#include "temp_dir.h"
 
 namespace {
 
@@ -30,17 +31,6 @@ const std::string kText = "Ink on paper, one stroke at a time.";
 
 class WriteResume : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    dir_ =
-        fs::temp_directory_path() / ("penscript-resume-" + name + "-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    journal_ = (dir_ / "journal.db").string();
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
   std::string common() const {
     return std::string(" --profile ") + PENSCRIPT_SOURCE_DIR + "/profiles/default.json --journal " +
            journal_ + " ";
@@ -72,8 +62,10 @@ class WriteResume : public ::testing::Test {
   std::string page_args(const std::string& engine = "font") const {
     return " --vm --ink " + (dir_ / "ink.json").string() + layout_args(engine);
   }
-  fs::path dir_;
-  std::string journal_;
+  e2e::TempDir tmp_{std::string("penscript-resume-") +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name()};
+  const fs::path dir_ = tmp_.path();
+  const std::string journal_ = (dir_ / "journal.db").string();
 };
 
 // Tolerance: the default profile's backlash plus a step of rounding on X and Y, and the trace's
