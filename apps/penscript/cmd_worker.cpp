@@ -63,7 +63,7 @@ int run_worker(const WorkerArgs& a) {
   o.until_empty = a.until_empty;
   o.poll_s = a.poll_s;
   o.offline_after_s = a.offline_after_s;
-  o.speed = a.machine.vm ? a.machine.vm_speed : 1.0;
+  o.speed = app::machine_speed(a.machine);
   o.home_check = a.machine.home_check;
   o.stop_for_sheets = !a.machine.vm;
   o.stop = &g_stop;

@@ -62,7 +62,7 @@ int stream_pages(const WriteArgs& a, const machine::Profile& profile,
 
   pipeline::RunOptions ro;
   ro.home_check = a.machine.home_check;
-  ro.speed = a.machine.vm ? a.machine.vm_speed : 1.0;
+  ro.speed = app::machine_speed(a.machine);
   ro.journal = jn;
   ro.journal_id = id;
   ro.stop = &g_cancel;

@@ -27,6 +27,10 @@ void check_machine_choice(const MachineArgs& a, const std::string& if_none) {
   if (!a.vm && a.port.empty() && !if_none.empty()) throw std::invalid_argument(if_none);
 }
 
+double machine_speed(const MachineArgs& a) {
+  return a.vm ? a.vm_speed : 1.0;
+}
+
 machine::Profile machine_profile(const MachineArgs& a) {
   return a.profile_file.empty() ? machine::default_profile()
                                 : machine::load_profile(a.profile_file);

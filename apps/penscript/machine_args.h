@@ -27,6 +27,9 @@ void add_machine_options(CLI::App& app, MachineArgs& args, const std::string& ho
 // (unless `if_none` is empty: a command that can also run without a machine).
 void check_machine_choice(const MachineArgs& args, const std::string& if_none);
 
+// How many times real time the machine runs: --vm-speed on the virtual machine, 1 on a real one.
+double machine_speed(const MachineArgs& args);
+
 // --profile's machine, or the default one.
 machine::Profile machine_profile(const MachineArgs& args);
 

@@ -4,8 +4,6 @@
 //                   [--biases 0.25,0.75,1.5] [--bias B] [--style S] [--sentences FILE]
 //                   [--figures DIR] [--no-ocr] [--split test|valid]
 // What each number means: docs/benchmarks.md, "Human-likeness".
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <cctype>
 #include <chrono>
