@@ -244,11 +244,10 @@ int main(int argc, char** argv) {
       if (!dir.empty()) std::filesystem::create_directories(dir);
     const synth::corpus::Meta meta = synth::corpus::read_meta(a.corpus + "/meta.json");
     const double xh = meta.x_height_mm > 0 ? meta.x_height_mm : 2.5;
-    json report = {{"seed", a.seed},
-                   {"corpus", a.corpus},
-                   {"x_height_mm", xh},
-                   {"bias", a.bias},
-                   {"style", a.style.empty() ? "(engine default)" : a.style}};
+    json report = {
+        {"seed", a.seed},          {"corpus", a.corpus},
+        {"x_height_mm", xh},       {"bias", a.bias},
+        {"split", a.people_split}, {"style", a.style.empty() ? "(engine default)" : a.style}};
 
     // The evaluation sentences must be new to every network: refuse to measure otherwise.
     const std::vector<std::string> sentences = read_sentences(a.sentences);
@@ -268,7 +267,7 @@ int main(int argc, char** argv) {
     for (const Source& s : sources)
       if (!s.model.empty())
         std::cout << s.name << ": " << s.model << ", step " << s.step << ", valid " << s.valid_nats
-                  << " nats/point\n";
+                  << " nats/point, style " << (s.style.empty() ? "none" : s.style) << "\n";
 
     // People: the test (or, to tune, the valid) writers' lines that every source can write, up to
     // 64 characters (what the networks were trained on).
@@ -292,8 +291,11 @@ int main(int argc, char** argv) {
     if (!a.figures.empty() && !people.empty())
       report["figure"] = save_picture(people, sources, generated, xh, a.figures, a.people_split);
     for (const Source& s : sources)
-      report["sources"].push_back(
-          {{"name", s.name}, {"model", s.model}, {"step", s.step}, {"valid_nats", s.valid_nats}});
+      report["sources"].push_back({{"name", s.name},
+                                   {"model", s.model},
+                                   {"style", s.style},
+                                   {"step", s.step},
+                                   {"valid_nats", s.valid_nats}});
 
     std::ofstream(a.out + "/humanlike.json") << report.dump(2) << "\n";
     std::vector<std::string> names;

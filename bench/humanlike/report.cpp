@@ -26,7 +26,8 @@ std::string quartile_cell(const nlohmann::json& q) {
 void print_tables(std::ostream& out, const nlohmann::json& report,
                   const std::vector<std::string>& sources) {
   const nlohmann::json& like = report.at("humanlike");
-  out << "\nHuman-likeness: " << report.at("lines") << " test lines and each source's lines of "
+  out << "\nHuman-likeness: " << report.at("lines") << " " << report.value("split", "test")
+      << " lines and each source's lines of "
       << "the same texts (bias " << report.at("bias") << "); median (quartiles) per line\n\n";
   out << "| feature | people |";
   for (const std::string& s : sources) out << " " << s << " |";

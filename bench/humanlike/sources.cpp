@@ -18,7 +18,11 @@ Source network_source(const std::string& spec, size_t index, const std::string& 
   s.valid_nats = training.value("valid_nats_per_point", 0.0);
   s.engine = synth::rnn::make_rnn_engine(s.model, 1);
   s.sampler = std::make_unique<synth::rnn::Sampler>(file, s.model);
-  s.priming = synth::rnn::load_style(style, s.sampler->info(), synth::rnn::model_resampling(file));
+  // Without --style each network writes in its own default (the style beside its file), as
+  // `penscript write` would.
+  s.style = style.empty() ? synth::rnn::default_style_path(s.model) : style;
+  s.priming =
+      synth::rnn::load_style(s.style, s.sampler->info(), synth::rnn::model_resampling(file));
   return s;
 }
 

@@ -16,6 +16,7 @@ struct Source {
   std::string model;                             // the model file; "" for the font engine
   std::unique_ptr<synth::Engine> engine;         // one thread: the timings are per thread
   std::unique_ptr<synth::rnn::Sampler> sampler;  // networks only
+  std::string style;                             // the style file or name it writes in
   synth::rnn::Priming priming;                   // the style the engine primes with
   int step = 0;                                  // training step from the model's header
   double valid_nats = 0;

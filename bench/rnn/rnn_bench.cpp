@@ -143,7 +143,8 @@ int main(int argc, char** argv) {
               << file.header.at("hidden") << ", step " << training.value("steps", 0) << ", valid "
               << training.value("valid_nats_per_point", 0.0) << " nats/point\n";
     const synth::rnn::Priming priming =
-        synth::rnn::load_style(style, sampler.info(), synth::rnn::model_resampling(file));
+        synth::rnn::load_style(style, sampler.info(), synth::rnn::model_resampling(file),
+                               synth::rnn::default_style_path(model));
     const synth::rnn::Priming* prime = priming.line.offsets.empty() ? nullptr : &priming;
     sentences = std::min(sentences, kSentences.size());
     const std::vector<std::string> texts(kSentences.begin(),

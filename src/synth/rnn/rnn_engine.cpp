@@ -50,7 +50,7 @@ class RnnEngine : public Engine {
     const std::string styled = find_style_file(style);
     if (!styled.empty()) return file_revision(styled);
     if (style == "none") return "";
-    if (style.empty()) return file_revision(default_style_path());
+    if (style.empty()) return file_revision(default_style_path(path_));
     return file_revision(style) + file_revision(styles_dir() + "/" + style + ".json");
   }
 
@@ -75,7 +75,7 @@ class RnnEngine : public Engine {
       if (styled->sampler) sampler = styled->sampler.get();
       style = styled->priming;
     } else {
-      style = load_style(options.style, sampler_.info(), resampling_);
+      style = load_style(options.style, sampler_.info(), resampling_, default_style_path(path_));
     }
     const Priming* priming = style.line.offsets.empty() ? nullptr : &style;
     SampleOptions so;

@@ -36,9 +36,11 @@ std::string find_style_file(const std::string& style) {
   return fs::exists(named) ? named : "";
 }
 
-std::string default_style_path() {
-  const std::string path = styles_dir() + "/default.json";
-  return fs::exists(path) ? path : "";
+std::string default_style_path(const std::string& model_path) {
+  fs::path path(model_path);
+  if (path.extension() == ".psrnn") path.replace_extension();
+  path += ".style.json";
+  return fs::exists(path) ? path.string() : "";
 }
 
 void check_style_name(const std::string& name) {
@@ -77,9 +79,10 @@ Priming priming_from_ink(const ink::Ink& source, const ModelInfo& info,
   return p;
 }
 
-Priming load_style(const std::string& style, const ModelInfo& info, const Resampling& resampling) {
+Priming load_style(const std::string& style, const ModelInfo& info, const Resampling& resampling,
+                   const std::string& default_style) {
   if (style == "none") return {};
-  std::string path = style.empty() ? default_style_path() : style;
+  std::string path = style.empty() ? default_style : style;
   if (path.empty()) return {};
   if (!fs::exists(path)) {
     const std::string shipped = styles_dir() + "/" + style + ".json";

@@ -19,8 +19,10 @@ std::vector<std::string> style_names();
 // The post-trained style file `style` names (a path ending in .psstyle, or a name with
 // styles_dir()/<name>.psstyle), else "".
 std::string find_style_file(const std::string& style);
-// data_dir()/models/styles/default.json when it exists, else "".
-std::string default_style_path();
+// The style a network writes in when none is asked for: the ink JSON beside its file,
+// <model without .psrnn>.style.json (models/handwriting.style.json for the shipped network), so
+// each network carries the line chosen for it; "" when there is none (it writes unprimed).
+std::string default_style_path(const std::string& model_path);
 
 // Where a post-trained style lives: styles_dir()/<name>.psstyle (data_dir()/models/styles).
 // `--style NAME` finds it there; `penscript write/synth --engine rnn --style NAME` then writes with
@@ -30,13 +32,14 @@ std::string style_file_path(const std::string& name);
 // "none" nor "default").
 void check_style_name(const std::string& name);
 
-// `style`: "" for the default style (no priming if none is shipped), "none" for no priming, a
+// `style`: "" for `default_style` (a path, default_style_path() of the network; "" = no priming),
+// "none" for no priming, a
 // path to an ink JSON file with its "text", or the name of a shipped style. Throws
 // std::invalid_argument (unknown style, a style whose text the network cannot read) or
 // std::runtime_error (a broken file). `resampling`: how the network's training lines were sampled
 // (model_resampling() of its file), so the priming line has the point density it learnt from.
 Priming load_style(const std::string& style, const ModelInfo& info,
-                   const Resampling& resampling = {});
+                   const Resampling& resampling = {}, const std::string& default_style = "");
 
 // Ink in any units to a priming line: baseline at 0, scaled to an x-height of 1.
 Priming priming_from_ink(const ink::Ink& source, const ModelInfo& info,

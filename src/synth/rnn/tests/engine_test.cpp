@@ -1,9 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 
+#include "ink/ink_json.h"
 #include "synth/rnn/model_file.h"
 #include "synth/rnn/rnn_engine.h"
+#include "synth/rnn/style.h"
 #include "synth/rnn/tests/synthetic.h"
 #include "synth/rnn/trainer.h"
 
@@ -129,6 +132,32 @@ TEST(RnnEngine, RefusesUnknownCharactersListingThem) {
   } catch (const UnsupportedText& e) {
     EXPECT_EQ(e.characters, "xy");
   }
+}
+
+// Without --style a network is primed with the line beside its file (<model>.style.json), so the
+// shipped network and another one each write in the hand chosen for them; without one, unprimed.
+TEST(RnnEngine, WritesInTheStyleBesideItsFileByDefault) {
+  const std::string path = tiny_model_path();
+  const std::string beside = path.substr(0, path.size() - 6) + ".style.json";
+  std::filesystem::remove(beside);
+  EXPECT_EQ(default_style_path(path), "");
+  Options o;
+  o.x_height_mm = 4;
+  o.style = "none";
+  const ink::Ink unprimed = make_rnn_engine(path, 1)->write_line("cab", o);
+  o.style = "";
+  EXPECT_EQ(ink::to_json(make_rnn_engine(path, 1)->write_line("cab", o)), ink::to_json(unprimed));
+
+  ink::Ink style;
+  style.text = "ab";
+  style.strokes = {{{0, 0, 0}, {1, 1, 0.05}, {2, 0, 0.1}}, {{3, 0, 0.2}, {3, 2, 0.25}}};
+  ink::save_json(style, beside);
+  EXPECT_EQ(default_style_path(path), beside);
+  const ink::Ink primed = make_rnn_engine(path, 1)->write_line("cab", o);
+  EXPECT_NE(ink::to_json(primed), ink::to_json(unprimed));
+  o.style = beside;  // the same line named outright
+  EXPECT_EQ(ink::to_json(make_rnn_engine(path, 1)->write_line("cab", o)), ink::to_json(primed));
+  std::filesystem::remove(beside);
 }
 
 TEST(RnnEngine, MissingModelAndUnknownStyleAreClearErrors) {
