@@ -40,7 +40,7 @@ struct Args {
   size_t lines = 60;
   uint64_t seed = 1;
   std::vector<double> biases = {0.25, 0.75, 1.5};
-  double bias = 0.75;  // the human-likeness lines' bias (the engines' default)
+  double bias = synth::kDefaultBias;  // the human-likeness lines' bias (the engines' default)
   bool ocr = true;
 };
 

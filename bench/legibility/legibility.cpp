@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
           synth::Options o;
           o.seed = 100 + i;
           o.style = on ? font + ",writer=" + std::to_string(i) : font + ",plain";
-          o.bias = on ? 0.75 : 100;
+          o.bias = on ? synth::kDefaultBias : 100;  // the usual variation, or none
           ink::Ink ink = engine.write_line(kSentences[i], o);
           tally.add(kSentences[i],
                     legibility::ocr(ink, o.x_height_mm, out,

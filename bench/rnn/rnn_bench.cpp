@@ -200,7 +200,7 @@ int main(int argc, char** argv) {
       synth::font::FontEngine font;
       synth::Options o;
       o.seed = 100;
-      std::cout << "| font (default style) | 0.75 | "
+      std::cout << "| font (default style) | " << o.bias << " | "
                 << cer_percent(font, texts, o, out, "font", cer_seeds, show_ocr) << " % |"
                 << std::endl;
 #endif

@@ -11,6 +11,7 @@
 #include "ink/ink.h"
 #include "path_order.h"
 #include "placement.h"
+#include "synth/engine.h"  // kDefaultBias
 
 namespace plot {
 
@@ -23,7 +24,7 @@ struct TextBlock {
   std::string engine;          // "" : the build's default engine
   std::string style;
   uint64_t seed = 1;
-  double bias = 0.75;
+  double bias = synth::kDefaultBias;
 };
 
 // Writes a text block: its ink with the first baseline at y = 0, starting at x = 0, in mm.

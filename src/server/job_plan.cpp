@@ -3,6 +3,7 @@
 #include "api_error.h"
 #include "http_json.h"
 #include "pipeline/pages.h"
+#include "synth/engine.h"
 
 namespace server {
 
@@ -33,7 +34,7 @@ WritePlan plan_write(const json& body, const machine::Profile& p, const EngineBy
   }
   synth::Options so;
   so.x_height_mm = number(body, "size", 2.5, 0.5, 50);
-  so.bias = number(body, "bias", 0.75, 0, 10);
+  so.bias = number(body, "bias", synth::kDefaultBias, 0, 10);
   so.seed = static_cast<uint64_t>(number(body, "seed", 1, 0, 4e9));
   so.style = text_field(body, "style", "");
   so.cancel = cancel;

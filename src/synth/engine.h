@@ -30,12 +30,19 @@ inline std::string file_revision(const std::string& path) {
   return path + "@" + std::to_string(stamp) + ":" + std::to_string(size);
 }
 
+// The neatness every command, the web UI and a merge row start from. For the shipped network,
+// trained on people, 1.5 read a third better than 0.75 (Tesseract CER 22 % against 32 %) and
+// looked about as human (told from people 0.71 against 0.68), on tuning data: the valid writers
+// and bench/rnn's tuning sentences (docs/benchmarks.md, "The default neatness"). The font engine
+// writes its usual variation here (font::variation_from_bias()).
+constexpr double kDefaultBias = 1.5;
+
 struct Options {
-  double x_height_mm = 2.5;  // height of a lowercase x; everything scales with it
-  double bias = 0.75;        // neatness: 0 = wild, larger = neater (Graves' sampling bias)
-  double temperature = 1.0;  // rnn: scales the sampling noise after the bias (0 = the means)
-  uint64_t seed = 1;         // same seed, same text, same options: same ink
-  std::string style;         // engine-specific: a font or writer for `font`, a style file for `rnn`
+  double x_height_mm = 2.5;    // height of a lowercase x; everything scales with it
+  double bias = kDefaultBias;  // neatness: 0 = wild, larger = neater (Graves' sampling bias)
+  double temperature = 1.0;    // rnn: scales the sampling noise after the bias (0 = the means)
+  uint64_t seed = 1;           // same seed, same text, same options: same ink
+  std::string style;  // engine-specific: a font or writer for `font`, a style file for `rnn`
   // rnn, a network with style inputs: "random" writes as a writer that never was, drawn from the
   // training writers' style vectors by writer_seed; a number ("12") as that training writer; ""
   // as the style's fitted writer, or the average writer. Ignored by the font engine.

@@ -15,7 +15,7 @@ merge::Document sample() {
   d.engine = "font";
   d.options.style = "writer=3";
   d.options.x_height_mm = 3;
-  d.options.bias = 1.5;
+  d.options.bias = 0.5;  // not the default, so a reader that drops it fails
   d.options.temperature = 0.5;
   d.options.seed = (uint64_t{1} << 53) - 1;
   return d;
@@ -43,7 +43,7 @@ TEST(Document, JsonRoundTripKeepsEveryField) {
   EXPECT_EQ(back.engine, d.engine);
   EXPECT_EQ(back.options.style, d.options.style);
   EXPECT_DOUBLE_EQ(back.options.x_height_mm, 3);
-  EXPECT_DOUBLE_EQ(back.options.bias, 1.5);
+  EXPECT_DOUBLE_EQ(back.options.bias, 0.5);
   EXPECT_DOUBLE_EQ(back.options.temperature, 0.5);
   EXPECT_EQ(back.options.seed, d.options.seed);
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "corpus.h"
+#include "synth/engine.h"  // kDefaultBias
 
 namespace synth::corpus {
 
@@ -19,7 +20,7 @@ struct CorpusOptions {
   std::string holdout_font;        // every writer of this font goes to validation only
   std::vector<std::string> fonts;  // empty: every shipped font
   double x_height_mm = 2.5;
-  double bias = 0.75;
+  double bias = kDefaultBias;  // the font engine's usual variation
   double sample_rate_hz = 100;
   size_t min_chars = 12, max_chars = 60;  // the length of a line's text
   std::string words_path = "/usr/share/dict/american-english";

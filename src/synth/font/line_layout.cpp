@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "font_library.h"
+#include "synth/engine.h"  // kDefaultBias
 
 namespace synth::font {
 namespace {
@@ -43,7 +44,7 @@ double dist(Vec2 a, Vec2 b) {
 double variation_from_bias(double bias) {
   if (!std::isfinite(bias)) return 1;
   if (bias >= 20) return 0;  // exp(-19) would still move a point by a few nanometres
-  return std::min(3.0, std::exp(-(bias - 0.75)));
+  return std::min(3.0, std::exp(-(bias - kDefaultBias)));
 }
 
 std::vector<Polyline> layout_line(const std::string& text, const WriterStyle& w,

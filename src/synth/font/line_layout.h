@@ -22,8 +22,8 @@ struct LayoutOptions {
 std::vector<Polyline> layout_line(const std::string& text, const WriterStyle& writer,
                                   const LayoutOptions& options, Rng& rng);
 
-// Neatness (Options::bias) to a variation scale: 1 at the default bias 0.75, about 2 at 0,
-// falling towards 0 as the bias grows.
+// Neatness (Options::bias) to a variation scale: 1 at the default bias (kDefaultBias), twice as
+// much 0.7 below it, at most 3, falling towards 0 as the bias grows.
 double variation_from_bias(double bias);
 
 }  // namespace synth::font

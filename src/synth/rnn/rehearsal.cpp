@@ -33,7 +33,7 @@ std::vector<StyleSample> rehearsal_samples(size_t count, uint64_t seed,
   engine.set_sample_rate(100);  // the corpus's rate (CorpusOptions::sample_rate_hz)
   synth::Options eo;
   eo.x_height_mm = 2.5;
-  eo.bias = 0.75;
+  eo.bias = kDefaultBias;  // the corpus's variation
   eo.seed = seed;
   for (size_t i = 0; i < count; ++i) {
     font::Rng rng(font::mix_seed({seed, 0x72656865ull, i}));

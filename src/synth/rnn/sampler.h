@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "synth/cancel.h"
+#include "synth/engine.h"  // kDefaultBias
 #include "synth/rnn/dataset.h"
 #include "synth/rnn/model_file.h"
 #include "synth/rnn/network_shape.h"
@@ -20,8 +21,8 @@
 namespace synth::rnn {
 
 struct SampleOptions {
-  double bias = 0.75;        // Graves' sampling bias: sharper mixtures, smaller variances
-  double temperature = 1.0;  // scales the sampling noise (after the bias)
+  double bias = kDefaultBias;  // Graves' sampling bias: sharper mixtures, smaller variances
+  double temperature = 1.0;    // scales the sampling noise (after the bias)
   uint64_t seed = 1;
   // The runaway guard: a line that takes more than this many points per character, or whose
   // attention stays on one character this long, is sampled again with a higher bias.

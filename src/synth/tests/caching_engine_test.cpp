@@ -64,7 +64,7 @@ TEST(CachingEngine, AnyDifferenceInLinesOrOptionsWritesAgain) {
   engine.write_lines({"a", "bc"}, Options{});  // the same letters, split differently
   // Each option changed on its own from the defaults.
   const std::vector<void (*)(Options&)> changes = {
-      [](Options& o) { o.seed = 2; },           [](Options& o) { o.bias = 0.7500001; },
+      [](Options& o) { o.seed = 2; },           [](Options& o) { o.bias += 1e-7; },
       [](Options& o) { o.x_height_mm = 3; },    [](Options& o) { o.temperature = 0.5; },
       [](Options& o) { o.style = "writer=3"; }, [](Options& o) { o.writer = "random"; },
       [](Options& o) { o.writer_seed = 2; },

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "synth/font/font_library.h"
+#include "synth/font/line_layout.h"
 
 using namespace synth::font;
 using ::testing::HasSubstr;
@@ -153,6 +154,14 @@ TEST(FontEngine, HigherBiasIsNeater) {
 double width_of(FontEngine& engine, const std::string& style, uint64_t seed,
                 const std::string& text) {
   return ink::bounds(engine.write_line(text, with_style(style, seed))).width();
+}
+
+// The default neatness is the network's (kDefaultBias); the font engine writes its usual
+// variation there, so its default ink does not move with that choice.
+TEST(FontEngine, TheDefaultBiasGivesTheUsualVariation) {
+  EXPECT_EQ(variation_from_bias(synth::kDefaultBias), 1.0);
+  EXPECT_GT(variation_from_bias(synth::kDefaultBias - 0.75), 2.0);
+  EXPECT_LT(variation_from_bias(synth::kDefaultBias + 1.0), 0.5);
 }
 
 TEST(FontEngine, ADocumentKeepsOneWritersHand) {
