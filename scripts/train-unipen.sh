@@ -21,7 +21,7 @@ UNIPEN=${1:?usage: scripts/train-unipen.sh UNIPEN_DIR [STEPS]}
 STEPS=${2:-100000}
 CORPUS=${PENSCRIPT_UNIPEN_CORPUS:-out/unipen-corpus}
 MODEL=models/unipen/handwriting.psrnn
-WARM_START=models/handwriting.psrnn
+WARM_START=models/font-trained/handwriting.psrnn
 
 [ -x build/release/penscript ] && [ -x build/release/penscript-torch ] || bash scripts/build.sh
 PENSCRIPT=build/release/penscript
