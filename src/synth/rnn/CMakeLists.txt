@@ -9,7 +9,7 @@ add_library(penscript_rnn model_file.cpp network_shape.cpp dataset.cpp corpus_li
                          rehearsal.cpp resampling.cpp line_ink.cpp line_pieces.cpp
                          style.cpp style_file.cpp style_sample.cpp
                          adapt_options.cpp adapt_wire.cpp adapt_process.cpp torch_helper.cpp
-                         rnn_engine.cpp style_inputs.cpp)
+                         rnn_engine.cpp style_inputs.cpp symbol_fallback.cpp line_plan.cpp)
 target_include_directories(penscript_rnn PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(penscript_rnn PUBLIC penscript_ink penscript_corpus
                                            nlohmann_json::nlohmann_json

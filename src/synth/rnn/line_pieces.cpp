@@ -62,6 +62,12 @@ double piece_gap(const std::vector<std::vector<ink::Ink>>& lines_of_pieces, doub
 
 ink::Ink join_pieces(const std::vector<ink::Ink>& pieces, double gap_mm, double x_height_mm,
                      const std::string& text) {
+  return join_pieces(pieces, std::vector<double>(pieces.empty() ? 0 : pieces.size() - 1, gap_mm),
+                     x_height_mm, text);
+}
+
+ink::Ink join_pieces(const std::vector<ink::Ink>& pieces, const std::vector<double>& gaps_mm,
+                     double x_height_mm, const std::string& text) {
   ink::Ink line;
   line.text = text;
   bool timed = false;  // a network trained in time stamps its points (line_ink.h)
@@ -69,10 +75,12 @@ ink::Ink join_pieces(const std::vector<ink::Ink>& pieces, double gap_mm, double 
     for (const ink::Stroke& s : piece.strokes)
       for (const ink::Point& p : s) timed = timed || p.t > 0;
   double right = 0, last_t = 0;
-  for (const ink::Ink& piece : pieces) {
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    const ink::Ink& piece = pieces[k];
     const ink::Box box = ink::bounds(piece);
     if (box.empty) continue;
     const bool first = line.strokes.empty();
+    const double gap_mm = k > 0 && k - 1 < gaps_mm.size() ? gaps_mm[k - 1] : 0;
     const double dx = first ? -box.min_x : right + gap_mm - box.min_x;
     const double dt = !first && timed ? last_t + pen_up_seconds(gap_mm / x_height_mm) : 0;
     for (const ink::Stroke& s : piece.strokes) {

@@ -31,5 +31,9 @@ double piece_gap(const std::vector<std::vector<ink::Ink>>& lines_of_pieces, doub
 // from the previous piece's last point after the pause of a jump of `gap_mm`.
 ink::Ink join_pieces(const std::vector<ink::Ink>& pieces, double gap_mm, double x_height_mm,
                      const std::string& text);
+// The same with a gap of its own before each piece after the first (`gaps_mm[k - 1]` before
+// piece k): a word's gap, or a letter's inside a word where a symbol was written apart.
+ink::Ink join_pieces(const std::vector<ink::Ink>& pieces, const std::vector<double>& gaps_mm,
+                     double x_height_mm, const std::string& text);
 
 }  // namespace synth::rnn

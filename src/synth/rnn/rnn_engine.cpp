@@ -7,21 +7,20 @@
 #include <mutex>
 
 #include "paths/data_dir.h"
+#include "synth/font/font_engine.h"
 #include "synth/rnn/line_ink.h"
-#include "synth/rnn/line_pieces.h"
+#include "synth/rnn/line_plan.h"
 #include "synth/rnn/sampler.h"
 #include "synth/rnn/style.h"
 #include "synth/rnn/style_file.h"
+#include "synth/rnn/symbol_fallback.h"
 
 namespace synth::rnn {
 namespace {
 
-// The gap between two pieces of a line when no piece has two words to measure the hand's own
-// spacing by (line_pieces.h): the median word gap of the valid writers' lines, 1.1 x-heights.
-constexpr double kPieceGapXHeights = 1.1;
-// Piece k of line i samples from stream i + k * this (Sampler::sample's line_ids): apart from
-// every line's own, whatever the document's length.
-constexpr size_t kPieceStreamStride = size_t(1) << 32;
+// The font the symbols come from: upright, single-line, with every printable character; "plain"
+// adds no writer's slant or spacing habits (the network's hand has its own).
+constexpr const char* kFallbackFontStyle = "HersheyFutural,plain";
 
 // The network $PENSCRIPT_MODEL names, or "" when it is unset or empty.
 std::string model_from_environment() {
@@ -31,13 +30,14 @@ std::string model_from_environment() {
 
 class RnnEngine : public Engine {
  public:
-  RnnEngine(const std::string& path, int threads, size_t piece_chars)
+  RnnEngine(const std::string& path, int threads, size_t piece_chars, std::string font_chars)
       : path_(path),
         base_(load(path)),
         sampler_(base_, path),
         resampling_(model_resampling(base_)),
         threads_(std::max(1, threads)),
-        piece_chars_(piece_chars) {}
+        piece_chars_(piece_chars),
+        font_chars_(std::move(font_chars)) {}
 
   std::string name() const override { return "rnn"; }
 
@@ -87,43 +87,24 @@ class RnnEngine : public Engine {
     so.cancel = options.cancel;
     so.threads = threads_;
 
-    // Blank lines need no network; the others, in pieces of whole words (line_pieces.h), are
-    // one batch over the threads. A piece's random stream is set by its line and its place in
-    // it.
-    std::vector<std::string> texts;
-    std::vector<size_t> ids, line_of;
-    for (size_t i = 0; i < lines.size(); ++i) {
-      if (lines[i].find_first_not_of(' ') == std::string::npos) continue;
-      const std::vector<std::string> pieces = split_into_pieces(lines[i], piece_chars_);
-      for (size_t k = 0; k < pieces.size(); ++k) {
-        texts.push_back(pieces[k]);
-        ids.push_back(i + k * kPieceStreamStride);  // the first piece: the line's own stream
-        line_of.push_back(i);
-      }
-    }
-    std::vector<std::vector<ink::Ink>> pieces(lines.size());
-    if (!texts.empty()) {
-      const auto sampled = sampler->sample(texts, so, priming, ids);
-      for (size_t j = 0; j < texts.size(); ++j) {
-        ink::Ink ink = offsets_to_ink(sampled[j].offsets, options.x_height_mm, texts[j],
-                                      resampling_.points_per_second);
+    // Every line's parts, the network's as one batch over the threads (line_plan.h).
+    const LinePlan plan = plan_lines(lines, piece_chars_, font_chars_);
+    std::vector<ink::Ink> written, symbols;
+    if (!plan.network_texts.empty()) {
+      const auto sampled = sampler->sample(plan.network_texts, so, priming, plan.stream_ids);
+      for (size_t j = 0; j < sampled.size(); ++j) {
+        ink::Ink ink = offsets_to_ink(sampled[j].offsets, options.x_height_mm,
+                                      plan.network_texts[j], resampling_.points_per_second);
         place_on_baseline(ink, options.x_height_mm);
-        pieces[line_of[j]].push_back(std::move(ink));
+        written.push_back(std::move(ink));
       }
     }
-
-    // One gap for the whole document, from the words the network spaced itself.
-    const double gap_mm = piece_gap(pieces, kPieceGapXHeights * options.x_height_mm);
-    std::vector<ink::Ink> out;
-    for (size_t i = 0; i < lines.size(); ++i) {
-      if (pieces[i].size() == 1) {
-        pieces[i][0].text = lines[i];
-        out.push_back(std::move(pieces[i][0]));
-      } else {
-        out.push_back(join_pieces(pieces[i], gap_mm, options.x_height_mm, lines[i]));
-      }
+    if (!plan.font_texts.empty()) {
+      Options fo = options;
+      fo.style = kFallbackFontStyle;
+      symbols = font_.write_lines(plan.font_texts, fo);
     }
-    return out;
+    return assemble_lines(lines, plan, std::move(written), std::move(symbols), options.x_height_mm);
   }
 
  private:
@@ -174,6 +155,8 @@ class RnnEngine : public Engine {
   Resampling resampling_;  // how the network's training lines were sampled
   int threads_;
   size_t piece_chars_;
+  std::string font_chars_;  // written by font_ (symbol_fallback.h)
+  font::FontEngine font_;
   std::mutex styles_mutex_;
   std::map<std::string, std::pair<std::filesystem::file_time_type, std::shared_ptr<const Styled>>>
       styles_;
@@ -191,8 +174,8 @@ std::unique_ptr<Engine> make_rnn_engine() {
 }
 
 std::unique_ptr<Engine> make_rnn_engine(const std::string& model_path, int threads,
-                                        size_t piece_chars) {
-  return std::make_unique<RnnEngine>(model_path, threads, piece_chars);
+                                        size_t piece_chars, const std::string& font_chars) {
+  return std::make_unique<RnnEngine>(model_path, threads, piece_chars, font_chars);
 }
 
 }  // namespace synth::rnn

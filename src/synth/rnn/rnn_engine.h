@@ -6,6 +6,7 @@
 #include <string>
 
 #include "synth/engine.h"
+#include "synth/rnn/symbol_fallback.h"
 
 namespace synth::rnn {
 
@@ -22,8 +23,11 @@ constexpr size_t kPieceChars = 16;
 
 // Throws ModelError (a std::runtime_error) with a clear message if the model file is missing, of
 // another version, or does not match its sizes. `piece_chars` 0 writes every line whole.
+// `font_chars`: the symbols the font engine writes instead of the network (symbol_fallback.h;
+// "" = the network writes everything).
 std::unique_ptr<Engine> make_rnn_engine();
 std::unique_ptr<Engine> make_rnn_engine(const std::string& model_path, int threads = 2,
-                                        size_t piece_chars = kPieceChars);
+                                        size_t piece_chars = kPieceChars,
+                                        const std::string& font_chars = kFontFallbackChars);
 
 }  // namespace synth::rnn

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "ink/ink_json.h"
+#include "synth/font/font_engine.h"
 #include "synth/rnn/model_file.h"
 #include "synth/rnn/rnn_engine.h"
 #include "synth/rnn/style.h"
@@ -158,6 +159,40 @@ TEST(RnnEngine, WritesInTheStyleBesideItsFileByDefault) {
   o.style = beside;  // the same line named outright
   EXPECT_EQ(ink::to_json(make_rnn_engine(path, 1)->write_line("cab", o)), ink::to_json(primed));
   std::filesystem::remove(beside);
+}
+
+// The symbols the font writes better (symbol_fallback.h) come from the font engine, set in the
+// line a letter's gap after the network's ink; a line without them is the network's alone.
+TEST(RnnEngine, WritesFallbackSymbolsWithTheFontEngine) {
+  const std::string path = tiny_model_path();
+  Options o;
+  o.style = "none";
+  o.x_height_mm = 4;
+  auto plain = make_rnn_engine(path, 1, kPieceChars, "");
+  auto fallback = make_rnn_engine(path, 1, kPieceChars, "c");
+  EXPECT_EQ(ink::to_json(fallback->write_line("ab ba", o)),
+            ink::to_json(plain->write_line("ab ba", o)));
+
+  const ink::Ink line = fallback->write_line("abcab", o);
+  EXPECT_EQ(line.text, "abcab");
+  // "ab" (the line's own stream, as if written alone), then the font's "c", then "ab" again.
+  const ink::Ink ab = plain->write_line("ab", o);
+  font::FontEngine font;
+  Options fo = o;
+  fo.style = "HersheyFutural,plain";
+  const ink::Ink c = font.write_line("c", fo);
+  ASSERT_GT(line.strokes.size(), ab.strokes.size() + c.strokes.size());
+  for (size_t k = 0; k < ab.strokes.size(); ++k)
+    EXPECT_EQ(line.strokes[k][0].x, ab.strokes[k][0].x) << k;
+  ink::Ink symbol;
+  symbol.strokes.assign(line.strokes.begin() + long(ab.strokes.size()),
+                        line.strokes.begin() + long(ab.strokes.size() + c.strokes.size()));
+  EXPECT_NEAR(ink::bounds(symbol).min_x, ink::bounds(ab).max_x + 0.3 * 4, 1e-9);
+  for (size_t k = 0; k < c.strokes.size(); ++k) {
+    ASSERT_EQ(symbol.strokes[k].size(), c.strokes[k].size());
+    for (size_t j = 0; j < c.strokes[k].size(); ++j)
+      EXPECT_EQ(symbol.strokes[k][j].y, c.strokes[k][j].y);
+  }
 }
 
 TEST(RnnEngine, MissingModelAndUnknownStyleAreClearErrors) {
