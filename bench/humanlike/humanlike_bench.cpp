@@ -2,7 +2,7 @@
 // honestly"): network model files, the font engine, and the UNIPEN corpus's test writers.
 //   humanlike_bench [--models [LABEL=]FILE,...] [--corpus DIR] [--lines N] [--seed S] [--out DIR]
 //                   [--biases 0.25,0.75,1.5] [--bias B] [--style S] [--sentences FILE]
-//                   [--figures DIR] [--no-ocr] [--split test|valid]
+//                   [--figures DIR] [--no-ocr] [--split test|valid] [--writer random|N]
 // What each number means: docs/benchmarks.md, "Human-likeness".
 #include <algorithm>
 #include <cctype>
@@ -34,6 +34,7 @@ using nlohmann::json;
 struct Args {
   std::vector<std::string> models;
   std::string corpus = "out/unipen-corpus", out = "/tmp/humanlike-bench", figures, style;
+  std::string writer;  // Options::writer for the networks: "random" is a new hand per document
   std::string sentences = HUMANLIKE_SENTENCES;
   std::string people_split =
       "test";  // whose lines are people's: the test writers, or valid (tuning)
@@ -76,6 +77,8 @@ Args parse(int argc, char** argv) {
       a.style = next();
     else if (k == "--sentences")
       a.sentences = next();
+    else if (k == "--writer")
+      a.writer = next();
     else if (k == "--bias")
       a.bias = std::stod(next());
     else if (k == "--no-ocr")
@@ -244,10 +247,13 @@ int main(int argc, char** argv) {
       if (!dir.empty()) std::filesystem::create_directories(dir);
     const synth::corpus::Meta meta = synth::corpus::read_meta(a.corpus + "/meta.json");
     const double xh = meta.x_height_mm > 0 ? meta.x_height_mm : 2.5;
-    json report = {
-        {"seed", a.seed},          {"corpus", a.corpus},
-        {"x_height_mm", xh},       {"bias", a.bias},
-        {"split", a.people_split}, {"style", a.style.empty() ? "(engine default)" : a.style}};
+    json report = {{"seed", a.seed},
+                   {"corpus", a.corpus},
+                   {"x_height_mm", xh},
+                   {"bias", a.bias},
+                   {"split", a.people_split},
+                   {"writer", a.writer},
+                   {"style", a.style.empty() ? "(engine default)" : a.style}};
 
     // The evaluation sentences must be new to every network: refuse to measure otherwise.
     const std::vector<std::string> sentences = read_sentences(a.sentences);
@@ -285,6 +291,7 @@ int main(int argc, char** argv) {
     o.x_height_mm = xh;
     o.bias = a.bias;
     o.style = a.style;
+    o.writer = a.writer;
     std::vector<std::vector<Line>> generated;
     report["humanlike"] = measure_likeness(people, sources, o, a.seed, generated);
     report["legibility"] = measure_legibility(sources, sentences, people, a, o);

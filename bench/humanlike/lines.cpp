@@ -42,6 +42,7 @@ std::vector<Line> write_like(synth::Engine& engine, const std::vector<Line>& peo
     std::vector<std::string> texts;
     for (size_t i : indices) texts.push_back(people[i].ink.text);
     options.seed = seed + uint64_t(writer);
+    options.writer_seed = options.seed;
     std::vector<ink::Ink> ink = engine.write_lines(texts, options);
     for (size_t j = 0; j < indices.size(); ++j) {
       ink[j].text = texts[j];

@@ -27,7 +27,8 @@ std::vector<Line> pick_lines(const std::vector<synth::corpus::Record>& records, 
                              const std::function<bool(const std::string&)>& writable);
 
 // `engine`'s lines of the same texts: one call per writer (one document, one hand), seeded with
-// `seed` + the writer's number so each writer's texts get their own generated hand.
+// `seed` + the writer's number so each writer's texts get their own generated hand (with
+// `options.writer` "random", that seed also draws the network's writer).
 std::vector<Line> write_like(synth::Engine& engine, const std::vector<Line>& people,
                              synth::Options options, uint64_t seed);
 
