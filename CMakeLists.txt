@@ -43,6 +43,17 @@ set(PENSCRIPT_PARTS
 if(PENSCRIPT_ONLY)
   set(PENSCRIPT_PARTS ${PENSCRIPT_ONLY})
 endif()
+# Every C++ file as clang-format writes it (the project's standard, checked like any test).
+if(BUILD_TESTING)
+  find_program(PENSCRIPT_CLANG_FORMAT clang-format)
+  if(PENSCRIPT_CLANG_FORMAT)
+    add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check-format.sh)
+    set_tests_properties(clang_format PROPERTIES LABELS unit)
+  else()
+    penscript_tool_missing_test(NAME clang_format TOOL clang-format
+                                HINT "apt install clang-format" LABELS unit)
+  endif()
+endif()
 foreach(part IN LISTS PENSCRIPT_PARTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})

@@ -161,7 +161,8 @@ class SqlQueue : public Queue {
   }
 
   void finish(int64_t id, const std::string& machine) override {
-    change(id, "finish", "state = 'done', moves_done = moves_total, error = NULL, finished_ms = " + now_,
+    change(id, "finish",
+           "state = 'done', moves_done = moves_total, error = NULL, finished_ms = " + now_,
            "machine = $2 AND state = 'writing'", {id, machine}, machine);
   }
 

@@ -25,7 +25,8 @@ Box bounds(const Ink& ink) {
 double pen_down_length(const Ink& ink) {
   double total = 0;
   for (const Stroke& s : ink.strokes) {
-    for (size_t i = 1; i < s.size(); ++i) total += std::hypot(s[i].x - s[i - 1].x, s[i].y - s[i - 1].y);
+    for (size_t i = 1; i < s.size(); ++i)
+      total += std::hypot(s[i].x - s[i - 1].x, s[i].y - s[i - 1].y);
   }
   return total;
 }

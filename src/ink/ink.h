@@ -1,7 +1,7 @@
-// Ink: what handwriting is before it becomes a machine job. Plain value types, in millimetres on the
-// paper: x to the right, y DOWN (as in SVG), t in seconds from the start of the line (0 when unknown).
-// An engine's single line has its baseline at y = 0 and starts near x = 0; a laid-out page has its
-// origin at the page's top-left corner.
+// Ink: what handwriting is before it becomes a machine job. Plain value types, in millimetres on
+// the paper: x to the right, y DOWN (as in SVG), t in seconds from the start of the line (0 when
+// unknown). An engine's single line has its baseline at y = 0 and starts near x = 0; a laid-out
+// page has its origin at the page's top-left corner.
 #pragma once
 #include <string>
 #include <vector>
@@ -16,8 +16,8 @@ struct Point {
 using Stroke = std::vector<Point>;
 
 struct Ink {
-  std::string text;              // what the ink says, when known
-  std::vector<Stroke> strokes;   // in drawing order
+  std::string text;             // what the ink says, when known
+  std::vector<Stroke> strokes;  // in drawing order
 };
 
 struct Box {
@@ -28,9 +28,9 @@ struct Box {
 };
 
 Box bounds(const Ink& ink);
-double pen_down_length(const Ink& ink);   // mm of line drawn
+double pen_down_length(const Ink& ink);  // mm of line drawn
 size_t point_count(const Ink& ink);
 void translate(Ink& ink, double dx, double dy);
-void scale(Ink& ink, double factor);      // about the origin; t unchanged
+void scale(Ink& ink, double factor);  // about the origin; t unchanged
 
 }  // namespace ink

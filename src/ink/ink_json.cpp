@@ -58,7 +58,8 @@ Ink from_json(const std::string& text) {
         throw FormatError("ink: " + where + " must be [x, y] or [x, y, t]");
       }
       for (const json& v : p) {
-        if (!v.is_number()) throw FormatError("ink: " + where + " has a value that is not a number");
+        if (!v.is_number())
+          throw FormatError("ink: " + where + " has a value that is not a number");
       }
       Point pt{p[0].get<double>(), p[1].get<double>(), p.size() == 3 ? p[2].get<double>() : 0.0};
       if (!std::isfinite(pt.x) || !std::isfinite(pt.y) || !std::isfinite(pt.t)) {

@@ -51,8 +51,8 @@ std::string to_svg(const std::vector<SvgLayer>& layers, const SvgOptions& option
     h = box.height() + 2 * options.margin_mm;
   }
   std::ostringstream out;
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(w) << "mm\" height=\"" << num(h)
-      << "mm\" viewBox=\"" << num(x0) << " " << num(y0) << " " << num(w) << " " << num(h)
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(w) << "mm\" height=\""
+      << num(h) << "mm\" viewBox=\"" << num(x0) << " " << num(y0) << " " << num(w) << " " << num(h)
       << "\">\n";
   if (!options.background.empty()) {
     out << "<rect x=\"" << num(x0) << "\" y=\"" << num(y0) << "\" width=\"" << num(w)
@@ -64,8 +64,8 @@ std::string to_svg(const std::vector<SvgLayer>& layers, const SvgOptions& option
   }
   for (const SvgLayer& layer : layers) {
     if (!layer.ink) continue;
-    out << "<g fill=\"none\" stroke=\"" << layer.color << "\" stroke-width=\"" << num(layer.width_mm)
-        << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"";
+    out << "<g fill=\"none\" stroke=\"" << layer.color << "\" stroke-width=\""
+        << num(layer.width_mm) << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"";
     if (layer.opacity < 1) out << " stroke-opacity=\"" << num(layer.opacity) << "\"";
     out << ">\n";
     for (const Stroke& s : layer.ink->strokes) {

@@ -15,7 +15,7 @@ struct SvgLayer {
 };
 
 struct SvgOptions {
-  double page_width_mm = 0;   // 0: fit the ink's bounds plus margin
+  double page_width_mm = 0;  // 0: fit the ink's bounds plus margin
   double page_height_mm = 0;
   double margin_mm = 2;
   bool page_border = false;

@@ -33,7 +33,8 @@ Message parse_message(const std::string& line);
 const char* error_text(long code);
 
 // The integrity layer: "N<number> <command>*<crc>\n", the crc the CRC-32 of every byte before '*'
-// (firmware/core/host_contract.h: the firmware's crc32.h) as 8 upper-case hex digits. `command` has no line end.
+// (firmware/core/host_contract.h: the firmware's crc32.h) as 8 upper-case hex digits. `command` has
+// no line end.
 std::string numbered_line(long number, const std::string& command);
 
 std::string move_line(const machine::Move& move);  // "MOVE X:1 Y:2 Z:3\n"

@@ -1,5 +1,6 @@
 // The registry of handwriting engines. Each engine lives in its own folder and library; the build
-// tells this file which ones exist (PENSCRIPT_HAVE_*), so a build without libtorch still has `font`.
+// tells this file which ones exist (PENSCRIPT_HAVE_*), so a build without libtorch still has
+// `font`.
 #include <sstream>
 
 #include "synth/engine.h"

@@ -1,6 +1,7 @@
+#include "ink/ink.h"
+
 #include <gtest/gtest.h>
 
-#include "ink/ink.h"
 #include "ink/ink_json.h"
 #include "ink/ink_svg.h"
 
@@ -31,9 +32,9 @@ TEST(Ink, AcceptsPointsWithoutTime) {
 }
 
 TEST(Ink, RejectsBrokenFilesWithAReason) {
-  for (const char* bad : {"", "[]", "{\"strokes\":3}", "{\"units\":\"in\",\"strokes\":[]}",
-                          "{\"strokes\":[[[1]]]}", "{\"strokes\":[[[1,\"a\"]]]}",
-                          "{\"strokes\":[[5]]}", "{\"strokes\":[[[1,2,3,4]]]}"}) {
+  for (const char* bad :
+       {"", "[]", "{\"strokes\":3}", "{\"units\":\"in\",\"strokes\":[]}", "{\"strokes\":[[[1]]]}",
+        "{\"strokes\":[[[1,\"a\"]]]}", "{\"strokes\":[[5]]}", "{\"strokes\":[[[1,2,3,4]]]}"}) {
     EXPECT_THROW(ink::from_json(bad), ink::FormatError) << bad;
   }
 }
@@ -50,7 +51,8 @@ TEST(Ink, BoundsAndLength) {
 TEST(Ink, SvgHasOnePathPerStroke) {
   std::string svg = ink::to_svg(sample());
   size_t paths = 0;
-  for (size_t at = svg.find("<path"); at != std::string::npos; at = svg.find("<path", at + 1)) ++paths;
+  for (size_t at = svg.find("<path"); at != std::string::npos; at = svg.find("<path", at + 1))
+    ++paths;
   EXPECT_EQ(paths, 2u);
   EXPECT_NE(svg.find("viewBox"), std::string::npos);
 }

@@ -130,7 +130,8 @@ TEST(Adapt, EarlyStopKeepsTheBestHeldOutParameters) {
   const ModelInfo info = info_from_json(base.header, model);
   ASSERT_EQ(r.heldout_samples.size(), 1u);
   const StyleSample held = samples(kTexts, 1).at(r.heldout_samples[0]);
-  const double loss = torch_loss(adapted, {encode(sample_line(held, model_resampling(base)), info)});
+  const double loss =
+      torch_loss(adapted, {encode(sample_line(held, model_resampling(base)), info)});
   EXPECT_NEAR(loss, r.heldout_after, 1e-4);
 }
 
