@@ -47,23 +47,15 @@ std::vector<double> word_gaps(const ink::Ink& ink, size_t spaces) {
   return gaps;
 }
 
-double piece_gap(const std::vector<std::vector<ink::Ink>>& lines_of_pieces, double fallback_mm) {
+double piece_gap(const std::vector<ink::Ink>& pieces, double fallback_mm) {
   std::vector<double> gaps;
-  for (const std::vector<ink::Ink>& pieces : lines_of_pieces) {
-    for (const ink::Ink& piece : pieces) {
-      const size_t spaces = size_t(std::count(piece.text.begin(), piece.text.end(), ' '));
-      for (double g : word_gaps(piece, spaces)) gaps.push_back(g);
-    }
+  for (const ink::Ink& piece : pieces) {
+    const size_t spaces = size_t(std::count(piece.text.begin(), piece.text.end(), ' '));
+    for (double g : word_gaps(piece, spaces)) gaps.push_back(g);
   }
   if (gaps.empty()) return fallback_mm;
   std::nth_element(gaps.begin(), gaps.begin() + long(gaps.size() / 2), gaps.end());
   return gaps[gaps.size() / 2];
-}
-
-ink::Ink join_pieces(const std::vector<ink::Ink>& pieces, double gap_mm, double x_height_mm,
-                     const std::string& text) {
-  return join_pieces(pieces, std::vector<double>(pieces.empty() ? 0 : pieces.size() - 1, gap_mm),
-                     x_height_mm, text);
 }
 
 ink::Ink join_pieces(const std::vector<ink::Ink>& pieces, const std::vector<double>& gaps_mm,

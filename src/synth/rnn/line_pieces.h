@@ -22,17 +22,14 @@ std::vector<std::string> split_into_pieces(const std::string& text, size_t max_c
 std::vector<double> word_gaps(const ink::Ink& ink, size_t spaces);
 
 // The gap to set between pieces: the median word gap the pieces' own words have (each piece's
-// `text` says how many spaces it has), over every line of a document, so a hand that spaces its
+// `text` says how many spaces it has), over every piece of a document, so a hand that spaces its
 // words widely keeps doing so between pieces; `fallback_mm` when no piece has two words.
-double piece_gap(const std::vector<std::vector<ink::Ink>>& lines_of_pieces, double fallback_mm);
+double piece_gap(const std::vector<ink::Ink>& pieces, double fallback_mm);
 
-// The pieces' ink, each starting at x = 0 with its baseline at y = 0, as one line: every piece
-// `gap_mm` after the right edge of the one before. Time stamps, when the pieces have them, go on
-// from the previous piece's last point after the pause of a jump of `gap_mm`.
-ink::Ink join_pieces(const std::vector<ink::Ink>& pieces, double gap_mm, double x_height_mm,
-                     const std::string& text);
-// The same with a gap of its own before each piece after the first (`gaps_mm[k - 1]` before
-// piece k): a word's gap, or a letter's inside a word where a symbol was written apart.
+// The pieces' ink, each starting at x = 0 with its baseline at y = 0, as one line: piece k
+// `gaps_mm[k - 1]` after the right edge of the one before (a word's gap, or a letter's inside a
+// word where a symbol was written apart). Time stamps, when the pieces have them, go on from the
+// previous piece's last point after the pause of a jump of that gap.
 ink::Ink join_pieces(const std::vector<ink::Ink>& pieces, const std::vector<double>& gaps_mm,
                      double x_height_mm, const std::string& text);
 

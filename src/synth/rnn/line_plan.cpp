@@ -29,28 +29,25 @@ LinePlan plan_lines(const std::vector<std::string>& lines, size_t piece_chars,
 std::vector<ink::Ink> assemble_lines(const std::vector<std::string>& lines, const LinePlan& plan,
                                      std::vector<ink::Ink> network, std::vector<ink::Ink> font,
                                      double x_height_mm) {
-  std::vector<std::vector<ink::Ink>> parts(lines.size()), network_parts(lines.size());
-  std::vector<std::vector<bool>> joined(lines.size());
+  const double word_gap_mm = piece_gap(network, kPieceGapXHeights * x_height_mm);
+  const double letter_gap_mm = kLetterGapXHeights * x_height_mm;
+  std::vector<std::vector<ink::Ink>> parts(lines.size());
+  std::vector<std::vector<double>> gaps(lines.size());  // before each part after a line's first
   size_t next_network = 0, next_font = 0;
   for (const LinePart& part : plan.parts) {
-    ink::Ink& ink = part.by_font ? font.at(next_font++) : network.at(next_network++);
-    if (!part.by_font) network_parts[part.line].push_back(ink);
-    parts[part.line].push_back(std::move(ink));
-    joined[part.line].push_back(part.joined);
+    if (!parts[part.line].empty())
+      gaps[part.line].push_back(part.joined ? letter_gap_mm : word_gap_mm);
+    parts[part.line].push_back(
+        std::move(part.by_font ? font.at(next_font++) : network.at(next_network++)));
   }
-  const double word_gap_mm = piece_gap(network_parts, kPieceGapXHeights * x_height_mm);
-  const double letter_gap_mm = kLetterGapXHeights * x_height_mm;
   std::vector<ink::Ink> out;
   for (size_t i = 0; i < lines.size(); ++i) {
     if (parts[i].size() == 1) {
       parts[i][0].text = lines[i];
       out.push_back(std::move(parts[i][0]));
-      continue;
+    } else {
+      out.push_back(join_pieces(parts[i], gaps[i], x_height_mm, lines[i]));  // none: blank
     }
-    std::vector<double> gaps;  // before each part after the first
-    for (size_t k = 1; k < joined[i].size(); ++k)
-      gaps.push_back(joined[i][k] ? letter_gap_mm : word_gap_mm);
-    out.push_back(join_pieces(parts[i], gaps, x_height_mm, lines[i]));  // none: a blank line
   }
   return out;
 }

@@ -41,8 +41,8 @@ ink::Ink piece(double x0, double x1, double t0, double t1) {
 }
 
 TEST(LinePieces, JoinsPiecesAGapApartWithTheirTimesGoingOn) {
-  const ink::Ink line =
-      join_pieces({piece(0, 10, 0, 1), piece(0.5, 6, 0, 0.5), piece(0, 4, 0, 0.2)}, 2.5, 2.5, "x");
+  const ink::Ink line = join_pieces(
+      {piece(0, 10, 0, 1), piece(0.5, 6, 0, 0.5), piece(0, 4, 0, 0.2)}, {2.5, 2.5}, 2.5, "x");
   ASSERT_EQ(line.strokes.size(), 3u);
   EXPECT_EQ(line.text, "x");
   EXPECT_DOUBLE_EQ(line.strokes[0][0].x, 0);
@@ -56,7 +56,7 @@ TEST(LinePieces, JoinsPiecesAGapApartWithTheirTimesGoingOn) {
       t = p.t;
     }
   // Ink without time stamps stays without.
-  const ink::Ink untimed = join_pieces({piece(0, 1, 0, 0), piece(0, 1, 0, 0)}, 2.5, 2.5, "y");
+  const ink::Ink untimed = join_pieces({piece(0, 1, 0, 0), piece(0, 1, 0, 0)}, {2.5}, 2.5, "y");
   for (const ink::Stroke& s : untimed.strokes)
     for (const ink::Point& p : s) EXPECT_EQ(p.t, 0);
 }
@@ -80,8 +80,8 @@ TEST(LinePieces, MeasuresTheWordGapsOfTheInkItself) {
   // Between pieces: the median of the pieces' word gaps; without two words in any, the fallback.
   ink::Ink one_word = piece(0, 4, 0, 0);
   one_word.text = "abcd";
-  EXPECT_DOUBLE_EQ(piece_gap({{three_words(), one_word}, {three_words()}}, 1.1), 3.0);
-  EXPECT_DOUBLE_EQ(piece_gap({{one_word, one_word}}, 1.1), 1.1);
+  EXPECT_DOUBLE_EQ(piece_gap({three_words(), one_word, three_words()}, 1.1), 3.0);
+  EXPECT_DOUBLE_EQ(piece_gap({one_word, one_word}, 1.1), 1.1);
 }
 
 }  // namespace
