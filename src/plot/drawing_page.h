@@ -11,7 +11,7 @@
 #include "ink/ink.h"
 #include "path_order.h"
 #include "placement.h"
-#include "synth/engine.h"  // kDefaultBias
+#include "synth/default_bias.h"
 
 namespace plot {
 

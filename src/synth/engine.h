@@ -11,6 +11,7 @@
 
 #include "ink/ink.h"
 #include "synth/cancel.h"
+#include "synth/default_bias.h"
 
 namespace synth {
 
@@ -29,13 +30,6 @@ inline std::string file_revision(const std::string& path) {
   const auto size = std::filesystem::file_size(path, ec);
   return path + "@" + std::to_string(stamp) + ":" + std::to_string(size);
 }
-
-// The neatness every command, the web UI and a merge row start from. For the shipped network,
-// trained on people, 1.5 read a third better than 0.75 (Tesseract CER 22 % against 32 %) and
-// looked about as human (told from people 0.71 against 0.68), on tuning data: the valid writers
-// and bench/rnn's tuning sentences (docs/benchmarks.md, "The default neatness"). The font engine
-// writes its usual variation here (font::variation_from_bias()).
-constexpr double kDefaultBias = 1.5;
 
 struct Options {
   double x_height_mm = 2.5;    // height of a lowercase x; everything scales with it

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "corpus.h"
-#include "synth/engine.h"  // kDefaultBias
+#include "synth/default_bias.h"
 
 namespace synth::corpus {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "font_library.h"
-#include "synth/engine.h"  // kDefaultBias
+#include "synth/default_bias.h"
 
 namespace synth::font {
 namespace {

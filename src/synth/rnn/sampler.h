@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "synth/cancel.h"
-#include "synth/engine.h"  // kDefaultBias
+#include "synth/default_bias.h"
 #include "synth/rnn/dataset.h"
 #include "synth/rnn/model_file.h"
 #include "synth/rnn/network_shape.h"
