@@ -137,7 +137,7 @@ std::vector<ink::Ink> read_sample_file(const std::string& file_name, const std::
           file_name +
           ": an IAM-OnDB stroke file does not hold its text; give the text of the line");
     }
-    synth::corpus::normalize_line(ink, 2.5);
+    synth::corpus::normalize_text_line(ink, ink.text, 2.5);
     return {ink};
   }
   json doc;

@@ -95,6 +95,18 @@ ink::Ink read_iam_ondb_xml(const std::string& path);
 // that the estimated x-height (the median height of the writing's core band) is `x_height_mm`.
 void normalize_line(ink::Ink& ink, double x_height_mm);
 
+// Capital (and digit) height over x-height in people's writing. On the UNIPEN training lines the
+// top 3 % of the ink of mostly lower-case lines (ascenders, capitals) stands at 1.85 x-heights,
+// that of lines of capitals, normalised as if their capitals were small letters, at 1.27: 1.46.
+constexpr double kCapitalsInXHeights = 1.5;
+// Whether a line's text is mostly capitals and digits (fewer than a quarter of its letters and
+// digits lower case): its core band is then the capitals' height.
+bool mostly_capitals(const std::string& text);
+// normalize_line() for a line whose text is known: a line of mostly capitals is enlarged by
+// kCapitalsInXHeights, so that its capitals stand as tall as capitals beside small letters
+// instead of at the x-height. Every reader of real handwriting with its text uses this one.
+void normalize_text_line(ink::Ink& ink, const std::string& text, double x_height_mm);
+
 // Graves-style offsets for a network: [dx, dy, eos] with the first point's offset from (0, 0).
 std::vector<std::array<float, 3>> to_offsets(const Record& record);
 

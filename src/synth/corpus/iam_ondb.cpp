@@ -1,4 +1,4 @@
-// IAM-OnDB line-stroke XML and the normalisation of real handwriting to the corpus's frame.
+// IAM-OnDB line-stroke XML.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -7,7 +7,6 @@
 
 #include "corpus.h"
 #include "svg/xml_tree.h"
-#include "synth/corpus/percentile.h"
 
 namespace synth::corpus {
 namespace {
@@ -40,8 +39,6 @@ void find_text_lines(const svg::XmlElement& el, std::vector<const svg::XmlElemen
   if (el.name == "TextLine") out.push_back(&el);
   for (const auto& child : el.children) find_text_lines(*child, out);
 }
-
-constexpr double kCoreSpreadInXHeights = 0.95;
 
 }  // namespace
 
@@ -103,34 +100,6 @@ ink::Ink read_iam_ondb_xml(const std::string& path) {
   std::ostringstream buf;
   buf << in.rdbuf();
   return parse_iam_ondb_xml(buf.str(), path);
-}
-
-void normalize_line(ink::Ink& ink, double x_height_mm) {
-  std::vector<double> ys;
-  double min_x = 1e300;
-  for (const auto& s : ink.strokes) {
-    for (const auto& p : s) {
-      ys.push_back(p.y);
-      min_x = std::min(min_x, p.x);
-    }
-  }
-  if (ys.size() < 2) return;
-  // Most ink lies in the core band between baseline and x-height; ascenders and descenders are
-  // the few points outside it. The spread between the 20th and 85th percentiles of y is 0.95
-  // x-heights on the training corpus (median over 2000 held-out lines of `penscript corpus
-  // --lines 40000 --seed 1`, deciles 0.75-1.27; the 85th percentile lies 0.03 x-heights from the
-  // baseline), so a line scaled by it is the size the network was trained on. (It was 1.15, a
-  // guess, which made primed and adapted lines 1.2x too large; docs/training.md.)
-  double base = percentile(ys, 0.85);
-  double top = percentile(ys, 0.20);
-  double core = (base - top) / kCoreSpreadInXHeights;
-  double k = core > 1e-9 ? x_height_mm / core : 1.0;
-  for (auto& s : ink.strokes) {
-    for (auto& p : s) {
-      p.x = (p.x - min_x) * k;
-      p.y = (p.y - base) * k;
-    }
-  }
 }
 
 }  // namespace synth::corpus

@@ -18,21 +18,6 @@ constexpr double kDefaultPenUpSeconds = 0.15;
 constexpr double kStrayHorizontalFactor = 4;
 constexpr double kMaxTabletRate = 1000;  // points per second
 
-// Capital (and digit) height over x-height in people's writing: about 1.5.
-constexpr double kCapitalsInXHeights = 1.5;
-
-bool mostly_capitals(const std::string& text) {
-  size_t lower = 0, other = 0;
-  for (char c : text) {
-    if (std::islower(static_cast<unsigned char>(c)))
-      ++lower;
-    else if (std::isupper(static_cast<unsigned char>(c)) ||
-             std::isdigit(static_cast<unsigned char>(c)))
-      ++other;
-  }
-  return lower * 3 < other;  // fewer than a quarter lower case
-}
-
 bool printable(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= ' ' && c <= '~'; });
 }
@@ -189,10 +174,7 @@ CleanLine clean_line(const std::vector<Component>& strokes, const std::string& l
 
   // Several lines fool the scale estimate below (it takes them for one tall line): find them first.
   if (has_line_return(out.ink)) return drop(Drop::NotOneLine);
-  normalize_line(out.ink, o.x_height_mm);
-  // In a line of capitals and digits the core of the writing is the capital height, which
-  // normalisation took for the x-height: bring it to the capitals' height in a mixed line.
-  if (mostly_capitals(out.text)) ink::scale(out.ink, 1.0 / kCapitalsInXHeights);
+  normalize_text_line(out.ink, out.text, o.x_height_mm);
   const double xh = o.x_height_mm;
   std::vector<ink::Box> boxes;
   for (const auto& s : out.ink.strokes)

@@ -63,7 +63,7 @@ std::string style_file_path(const std::string& name) {
 Priming priming_from_ink(const ink::Ink& source, const ModelInfo& info,
                          const Resampling& resampling) {
   ink::Ink ink = source;
-  corpus::normalize_line(ink, 1.0);  // offsets are in x-heights
+  corpus::normalize_text_line(ink, source.text, 1.0);  // offsets are in x-heights
   const NetworkPoints np = network_points(ink, resampling);
   PrepareOptions prep;
   prep.x_height_mm = 1.0;

@@ -31,7 +31,7 @@ NetworkPoints sample_points(const StyleSample& sample, const Resampling& resampl
     ink::translate(ink, -box.min_x, 0);
     ink::scale(ink, 1.0 / sample.x_height);
   } else {
-    corpus::normalize_line(ink, 1.0);
+    corpus::normalize_text_line(ink, sample.text, 1.0);
   }
   return network_points(ink, resampling);
 }

@@ -21,7 +21,8 @@ struct StyleSample {
   ink::Ink ink;
   std::string label;  // names the sample in error messages (a file name, a database id)
   // The ink's x-height in its own units when known, its baseline then at y = 0 (corpus lines:
-  // 2.5 mm); 0: both estimated from the ink (corpus::normalize_line).
+  // 2.5 mm); 0: both estimated from the ink (corpus::normalize_text_line: a line of capitals is
+  // taken to be written at capitals' height).
   double x_height = 0;
 };
 

@@ -303,6 +303,37 @@ TEST(NormalizeLine, CorpusLinesOfUnknownSizeComeBackAtTheirSize) {
   EXPECT_LT(median, 1.13);
 }
 
+TEST(NormalizeLine, MostlyCapitalsCountsLowerCaseAgainstCapitalsAndDigits) {
+  EXPECT_TRUE(mostly_capitals("ABCDE FGHIJ"));
+  EXPECT_TRUE(mostly_capitals("TEL 0171 555 2368"));
+  EXPECT_TRUE(mostly_capitals("DEAR MOM, xo"));   // 2 of 9 lower case
+  EXPECT_FALSE(mostly_capitals("NASA said so"));  // 6 of 10 lower case
+  EXPECT_FALSE(mostly_capitals("Hello World"));
+  EXPECT_FALSE(mostly_capitals("... ,;!"));  // no letters at all: nothing to correct
+}
+
+// The text decides the scale of the same ink: capitals stand 1.5 x-heights tall, not one.
+TEST(NormalizeLine, TextLineOfCapitalsIsEnlargedToCapitalsHeight) {
+  ink::Ink ink;
+  for (int i = 0; i < 8; ++i)  // block letters: a stem and three bars, 2 units wide, 3 tall
+    ink.strokes.push_back({{4.0 * i, 0, 0},
+                           {4.0 * i, -3, 0},
+                           {4.0 * i + 2, -3, 0},
+                           {4.0 * i, -1.5, 0},
+                           {4.0 * i + 2, -1.5, 0},
+                           {4.0 * i, 0, 0},
+                           {4.0 * i + 2, 0, 0}});
+  ink::Ink plain = ink, lower = ink, capitals = ink;
+  normalize_line(plain, 2.5);
+  normalize_text_line(lower, "efefefef", 2.5);
+  normalize_text_line(capitals, "EFEFEFEF", 2.5);
+  const double h = ink::bounds(plain).height();
+  ASSERT_GT(h, 0);
+  EXPECT_DOUBLE_EQ(ink::bounds(lower).height(), h);
+  EXPECT_NEAR(ink::bounds(capitals).height() / h, kCapitalsInXHeights, 1e-9);
+  EXPECT_NEAR(ink::bounds(capitals).max_y, ink::bounds(plain).max_y * kCapitalsInXHeights, 1e-9);
+}
+
 TEST(CorpusMeta, BrokenMetaThrows) {
   std::string path = temp_path("meta.json");
   write_file(path, "{\"seed\": 1}");

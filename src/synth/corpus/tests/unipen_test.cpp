@@ -211,6 +211,19 @@ TEST(UnipenCleaning, KeepsALineNormalisedAndResampledInTime) {
   for (size_t i = 1; i < s.size(); ++i) EXPECT_GT(s[i].t, s[i - 1].t);
 }
 
+// A line of capitals is the same ink as a line of small letters to the scale estimate: it comes
+// out kCapitalsInXHeights taller, its capitals as tall as capitals beside small letters.
+TEST(UnipenCleaning, ALineOfCapitalsStandsAtCapitalsHeight) {
+  LineOptions o;
+  const auto strokes = line_strokes(12, false);
+  const CleanLine small = clean_line(strokes, "abcdef ghijk", "OK", false, o);
+  const CleanLine capitals = clean_line(strokes, "ABCDEF GHIJK", "OK", false, o);
+  ASSERT_EQ(small.drop, Drop::Kept) << drop_name(small.drop);
+  ASSERT_EQ(capitals.drop, Drop::Kept) << drop_name(capitals.drop);
+  EXPECT_NEAR(ink::bounds(capitals.ink).height() / ink::bounds(small.ink).height(),
+              kCapitalsInXHeights, 1e-6);
+}
+
 TEST(UnipenCleaning, EachRuleDropsWithItsReason) {
   LineOptions o;
   const auto good = line_strokes(12, false);
