@@ -9,7 +9,6 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
-#include <set>
 
 #include "synth/rnn/dataset.h"
 #include "synth/rnn/rehearsal.h"
@@ -61,21 +60,6 @@ std::vector<std::string> trainable_names(Trainable t, const ModelInfo& info) {
     if (t == Trainable::all || output || (t == Trainable::top && last_lstm)) names.push_back(name);
   }
   return names;
-}
-
-// The training line to prime with: the one with the most distinct letters (it shows the most of
-// the hand), then the shorter.
-size_t priming_choice(const std::vector<StyleSample>& samples, const std::vector<size_t>& train) {
-  size_t best = train.front(), best_distinct = 0;
-  for (size_t i : train) {
-    const std::set<char> distinct(samples[i].text.begin(), samples[i].text.end());
-    if (distinct.size() > best_distinct ||
-        (distinct.size() == best_distinct && samples[i].text.size() < samples[best].text.size())) {
-      best = i;
-      best_distinct = distinct.size();
-    }
-  }
-  return best;
 }
 
 }  // namespace

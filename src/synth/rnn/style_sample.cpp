@@ -3,7 +3,10 @@
 #include "synth/rnn/style_sample.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <set>
+#include <tuple>
 
 #include "synth/corpus/corpus.h"
 
@@ -75,6 +78,23 @@ Line sample_line(const StyleSample& sample, const Resampling& resampling) {
   prep.x_height_mm = 1;
   prep.spacing = np.spacing;
   return prepare_line(sample.text, np.points, prep);
+}
+
+size_t priming_choice(const std::vector<StyleSample>& samples,
+                      const std::vector<size_t>& candidates) {
+  auto score = [&](size_t i) {
+    const std::string& text = samples[i].text;
+    const std::set<char> distinct(text.begin(), text.end());
+    const auto lower = std::count_if(distinct.begin(), distinct.end(), [](char c) {
+      return std::islower(static_cast<unsigned char>(c)) != 0;
+    });
+    // Larger is better: lower-case letters, then characters, then the shorter line.
+    return std::make_tuple(lower, distinct.size(), -static_cast<long>(text.size()));
+  };
+  size_t best = candidates.front();
+  for (size_t i : candidates)
+    if (score(i) > score(best)) best = i;
+  return best;
 }
 
 }  // namespace synth::rnn

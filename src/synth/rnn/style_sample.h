@@ -45,4 +45,11 @@ NetworkPoints sample_points(const StyleSample& sample, const Resampling& resampl
 // (model_resampling()).
 Line sample_line(const StyleSample& sample, const Resampling& resampling);
 
+// Which of `candidates` (indices into `samples`) to prime with: the one that shows most of the
+// hand the network will write, i.e. the most distinct small letters (text is mostly lower case,
+// and a line of capitals shows none of them), then the most distinct characters, then the
+// shorter. `candidates` must not be empty.
+size_t priming_choice(const std::vector<StyleSample>& samples,
+                      const std::vector<size_t>& candidates);
+
 }  // namespace synth::rnn
