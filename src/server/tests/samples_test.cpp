@@ -143,6 +143,11 @@ TEST(SampleFile, IamOnDbXmlIsScaledAndNeedsItsText) {
   EXPECT_EQ(ink::point_count(lines[0]), 60u);
   EXPECT_NEAR(ink::bounds(lines[0]).min_x, 0.0, 1e-9);  // moved to the corpus's frame (mm)
   EXPECT_LT(ink::bounds(lines[0]).height(), 20.0);
+  // The same ink said to be capitals is taken to stand at capitals' height, not the x-height.
+  const double small = ink::bounds(server::read_sample_file("s.xml", xml, "all small")[0]).height();
+  const double capitals =
+      ink::bounds(server::read_sample_file("c.xml", xml, "ALL CAPS")[0]).height();
+  EXPECT_NEAR(capitals / small, 1.5, 1e-9);
   // IAM-OnDB's original XML names its text in <Transcription><TextLine text="...">.
   const std::string with_text =
       "<WhiteboardCaptureSession><Transcription><TextLine text=\"Ada &amp; Bob\" id=\"x\">"
