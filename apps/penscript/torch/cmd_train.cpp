@@ -41,6 +41,9 @@ app::CommandRegistration train_command{
        sub.add_flag("--resume", o.resume, "continue from the checkpoint (MODEL.ckpt)");
        sub.add_option("--init", o.init_model_path,
                       "warm start: begin from this trained model's weights (step 0)");
+       sub.add_flag("--init-keeps-writers", o.init_keeps_writers,
+                    "with --init: keep its style vectors of the training writers it has (by "
+                    "writer id: the corpus must number its writers as its own did)");
        sub.add_option("--lr", o.learning_rate, "Adam learning rate");
        sub.add_option("--lr-from", args->lr_from,
                       "STEP:RATE, repeatable: the learning rate from that step on (a schedule "

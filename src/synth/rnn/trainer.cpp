@@ -473,6 +473,7 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
   size_t batch_index = 0;
   double wall_before = 0;
   nlohmann::json record;
+  std::map<int, std::vector<float>> init_rows;  // the warm start's style vectors, by writer id
   if (options.resume) {
     ModelFile ckpt = load_model_file(ckpt_path);
     if (ckpt.header.value("kind", "") != "checkpoint")
@@ -523,6 +524,17 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
                                   std::to_string(want_style));
     }
     net = network_from_file(init, info);
+    if (options.init_keeps_writers) {
+      const auto writers = init.header.value("style_writers", std::vector<int>{});
+      const auto table = init.tensors.find(std::string("p/") + kStyleTable);
+      if (writers.empty() || table == init.tensors.end() ||
+          table->second.shape != std::vector<int64_t>{int64_t(writers.size()), info.sizes.style})
+        throw ModelError(options.init_model_path + " has no table of its writers' style vectors");
+      for (size_t i = 0; i < writers.size(); ++i)
+        init_rows[writers[i]] =
+            std::vector<float>(table->second.data.begin() + int64_t(i) * info.sizes.style,
+                               table->second.data.begin() + int64_t(i + 1) * info.sizes.style);
+    }
     record["warm_start"] = {{"from", options.init_model_path},
                             {"its_training", init.header.value("training", nlohmann::json())}};
     say("warm start from " + options.init_model_path);
@@ -545,10 +557,19 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
   writers.erase(std::unique(writers.begin(), writers.end()), writers.end());
   if (!writers.empty()) {
     torch::manual_seed(options.seed + 1);
-    set_style_table(net, writers,
-                    torch::randn({int64_t(writers.size()), int64_t(net.info.sizes.style)}) * 0.1);
-    say("style vectors of " + std::to_string(net.info.sizes.style) + " for " +
-        std::to_string(writers.size()) + " training writers");
+    const int64_t s = net.info.sizes.style;
+    torch::Tensor table = torch::randn({int64_t(writers.size()), s}) * 0.1;
+    size_t kept = 0;
+    for (size_t i = 0; i < writers.size(); ++i) {
+      const auto row = init_rows.find(writers[i]);
+      if (row == init_rows.end()) continue;
+      table[int64_t(i)] = torch::tensor(row->second);
+      ++kept;
+    }
+    set_style_table(net, writers, table);
+    say("style vectors of " + std::to_string(s) + " for " + std::to_string(writers.size()) +
+        " training writers" +
+        (options.init_keeps_writers ? " (" + std::to_string(kept) + " from the warm start)" : ""));
   }
   if (net.info.sizes.style > 0)
     say("validation reads the zero style vector (its writers are not among the training writers)");

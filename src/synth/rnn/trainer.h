@@ -36,6 +36,10 @@ struct TrainOptions {
   // Start from this trained network's weights, sizes, alphabet and normalisation (a warm start:
   // step 0, fresh Adam), instead of random weights. Ignored when resuming.
   std::string init_model_path;
+  // With init_model_path: keep its style vectors for the training writers it has a row for, by
+  // writer id (so the corpus must number its writers as the warm start's corpus did); other
+  // writers start from small random rows. Off: every row starts random.
+  bool init_keeps_writers = false;
   // The data's points per second of pen-down time (0: resampled in space, no timing). Written to
   // the model so the sampler can give its ink real time stamps.
   double points_per_second = 0;

@@ -153,6 +153,58 @@ TEST(StyleVector, WarmStartWidensANetworkWithoutStyleInputs) {
   EXPECT_THROW(train(o, lines, {}), std::invalid_argument);
 }
 
+// A warm start that keeps its writers: the rows of the writers the corpus shares with it (by
+// id) are the warm start's, a new writer's row is fresh; without the flag every row is fresh.
+TEST(StyleVector, WarmStartKeepsTheWritersItHasWhenAsked) {
+  const std::string dir = testing::temp_dir("style-keep");
+  std::vector<Line> lines = writer_lines(1, 0.3f, 1);
+  for (const Line& l : writer_lines(2, -0.3f, 9)) lines.push_back(l);
+  TrainOptions o;
+  o.model_path = dir + "/first.psrnn";
+  o.sizes = tiny_info(4).sizes;
+  o.batch = 4;
+  o.steps = 3;
+  o.learning_rate = 0.05;
+  o.validate_every = 0;
+  train(o, lines, {});
+  const ModelFile first = load_model_file(o.model_path);
+  const Tensor& before = first.tensors.at("p/writer_styles");  // rows of writers 1 and 2
+
+  for (const Line& l : writer_lines(3, 0.0f, 17)) lines.push_back(l);  // a new writer
+  TrainOptions warm = o;
+  warm.init_model_path = o.model_path;
+  warm.model_path = dir + "/kept.psrnn";
+  warm.learning_rate = 0;  // the table as the warm start made it
+  warm.steps = 1;
+  warm.init_keeps_writers = true;
+  train(warm, lines, {});
+  const ModelFile kept = load_model_file(warm.model_path);
+  ASSERT_EQ(kept.header.at("style_writers"), (std::vector<int>{1, 2, 3}));
+  const Tensor& after = kept.tensors.at("p/writer_styles");
+  ASSERT_EQ(after.shape, (std::vector<int64_t>{3, 4}));
+  EXPECT_EQ(std::vector<float>(after.data.begin(), after.data.begin() + 8), before.data);
+
+  warm.init_keeps_writers = false;
+  warm.model_path = dir + "/fresh.psrnn";
+  train(warm, lines, {});
+  const Tensor fresh = load_model_file(warm.model_path).tensors.at("p/writer_styles");
+  EXPECT_NE(std::vector<float>(fresh.data.begin(), fresh.data.begin() + 8), before.data);
+
+  // A warm start without a table of writers cannot keep them: refused by name.
+  ModelFile plain = strong_model(4);
+  plain.header["kind"] = "model";
+  save_model_file(plain, dir + "/plain.psrnn");
+  warm.init_model_path = dir + "/plain.psrnn";
+  warm.init_keeps_writers = true;
+  warm.model_path = dir + "/never.psrnn";
+  try {
+    train(warm, lines, {});
+    ADD_FAILURE() << "a warm start without writers' vectors was taken";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("plain.psrnn"), std::string::npos) << e.what();
+  }
+}
+
 TEST(StyleVector, ResumeWithStyleMatchesUninterruptedRun) {
   std::vector<Line> lines = writer_lines(1, 0.3f, 1);
   for (const Line& l : writer_lines(2, -0.3f, 9)) lines.push_back(l);
