@@ -500,6 +500,18 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
     if (order_seed != options.seed || batch_size != options.batch)
       say("note: continuing with the checkpoint's seed and batch size");
     record = ckpt.header.value("training", nlohmann::json::object());
+    // The writers' vectors are rows by writer number; a corpus that numbers its writers otherwise
+    // (made by other cleaning) would hand each row to another person, silently.
+    const nlohmann::json was = record.value("corpus", nlohmann::json::object());
+    if (info.sizes.style > 0 && was.contains("writer_names") &&
+        options.corpus_record.contains("writer_names") &&
+        was.at("writer_names") != options.corpus_record.at("writer_names"))
+      throw std::invalid_argument(
+          ckpt_path + " was trained on a corpus that numbers its writers otherwise (" +
+          std::to_string(was.at("writer_names").size()) + " writers, this one " +
+          std::to_string(options.corpus_record.at("writer_names").size()) +
+          "): its writers' style vectors would be read for other people. Resume on the corpus it "
+          "was trained on, or warm-start a new run from its model (docs/training.md)");
     adam.t = tr.at("adam_t").get<int64_t>();
     if (adam.t > 0)
       for (const auto& name : net.names) {

@@ -237,6 +237,33 @@ TEST(StyleVector, ResumeWithStyleMatchesUninterruptedRun) {
     EXPECT_EQ(tensor.data, b.tensors.at(name).data) << name;
 }
 
+// Resuming on a corpus that numbers its writers otherwise would read each writer's vector for
+// another person: refused, naming the checkpoint; the same writers resume.
+TEST(StyleVector, ResumeOnACorpusWithOtherWritersIsRefused) {
+  std::vector<Line> lines = writer_lines(1, 0.3f, 1);
+  for (const Line& l : writer_lines(2, -0.3f, 9)) lines.push_back(l);
+  TrainOptions o;
+  o.model_path = testing::temp_dir("style-renumbered") + "/model.psrnn";
+  o.sizes = {12, 2, 2, 3, 2};
+  o.batch = 4;
+  o.steps = 2;
+  o.validate_every = 0;
+  o.corpus_record = {{"writer_names", {"site/ann", "site/bob"}}};
+  train(o, lines, {});
+  o.resume = true;
+  o.steps = 3;
+  o.corpus_record = {{"writer_names", {"site/ann", "site/amy", "site/bob"}}};
+  try {
+    train(o, lines, {});
+    ADD_FAILURE() << "resumed on a corpus with other writers";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("model.psrnn.ckpt"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("numbers its writers otherwise"), std::string::npos);
+  }
+  o.corpus_record = {{"writer_names", {"site/ann", "site/bob"}}};
+  EXPECT_NO_THROW(train(o, lines, {}));
+}
+
 // Trains a tiny network with style vectors of 2 on two writers who lean opposite ways.
 ModelFile two_writer_model(const std::string& dir, std::vector<Line>* left_lines = nullptr) {
   std::vector<Line> lines = writer_lines(10, 0.6f, 1);
