@@ -92,8 +92,11 @@ size_t priming_choice(const std::vector<StyleSample>& samples,
     return std::make_tuple(lower, distinct.size(), -static_cast<long>(text.size()));
   };
   size_t best = candidates.front();
-  for (size_t i : candidates)
-    if (score(i) > score(best)) best = i;
+  auto best_score = score(best);
+  for (size_t i : candidates) {
+    const auto s = score(i);
+    if (s > best_score) best = i, best_score = s;
+  }
   return best;
 }
 

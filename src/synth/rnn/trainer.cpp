@@ -63,6 +63,21 @@ Tensor to_torch(const synth::rnn::Tensor& t) {
   return torch::from_blob(const_cast<float*>(t.data.data()), t.shape, torch::kFloat32).clone();
 }
 
+// The training writers' style table of a model file and the writer each row belongs to; an
+// undefined tensor (and no writers) when the file has none. Throws ModelError when the file has
+// writers but no table, or a table of another shape.
+torch::Tensor writers_table(const ModelFile& file, const ModelInfo& info, const std::string& path,
+                            std::vector<int>& writers) {
+  writers = file.header.value("style_writers", std::vector<int>{});
+  if (info.sizes.style == 0 || writers.empty()) return {};
+  const auto table = file.tensors.find(std::string("p/") + kStyleTable);
+  if (table == file.tensors.end())
+    throw ModelError(path + " has style inputs but no table of the writers' vectors");
+  if (table->second.shape != std::vector<int64_t>{int64_t(writers.size()), info.sizes.style})
+    throw ModelError(path + ": the writers' style table does not match its writers");
+  return to_torch(table->second);
+}
+
 synth::rnn::Tensor from_torch(const Tensor& t) {
   Tensor c = t.detach().contiguous().to(torch::kFloat32);
   synth::rnn::Tensor out;
@@ -473,7 +488,9 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
   size_t batch_index = 0;
   double wall_before = 0;
   nlohmann::json record;
-  std::map<int, std::vector<float>> init_rows;  // the warm start's style vectors, by writer id
+  // With init_keeps_writers: the warm start's style table and the writer of each of its rows.
+  torch::Tensor init_table;
+  std::vector<int> init_writers;
   if (options.resume) {
     ModelFile ckpt = load_model_file(ckpt_path);
     if (ckpt.header.value("kind", "") != "checkpoint")
@@ -481,15 +498,9 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
     const ModelInfo info = info_from_json(ckpt.header, ckpt_path);
     check_parameters(ckpt, info, ckpt_path);
     net = network_from_file(ckpt, info);
-    const auto writers = ckpt.header.value("style_writers", std::vector<int>{});
-    if (info.sizes.style > 0 && !writers.empty()) {
-      auto table = ckpt.tensors.find(std::string("p/") + kStyleTable);
-      if (table == ckpt.tensors.end())
-        throw ModelError(ckpt_path + " has style inputs but no table of the writers' vectors");
-      if (table->second.shape != std::vector<int64_t>{int64_t(writers.size()), info.sizes.style})
-        throw ModelError(ckpt_path + ": the writers' style table does not match its writers");
-      set_style_table(net, writers, to_torch(table->second));
-    }
+    std::vector<int> writers;
+    torch::Tensor table = writers_table(ckpt, info, ckpt_path, writers);
+    if (table.defined()) set_style_table(net, writers, table);
     const nlohmann::json& tr = ckpt.header.at("trainer");
     step = tr.at("step").get<int64_t>();
     epoch = tr.at("epoch").get<uint64_t>();
@@ -537,15 +548,9 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
     }
     net = network_from_file(init, info);
     if (options.init_keeps_writers) {
-      const auto writers = init.header.value("style_writers", std::vector<int>{});
-      const auto table = init.tensors.find(std::string("p/") + kStyleTable);
-      if (writers.empty() || table == init.tensors.end() ||
-          table->second.shape != std::vector<int64_t>{int64_t(writers.size()), info.sizes.style})
+      init_table = writers_table(init, info, options.init_model_path, init_writers);
+      if (!init_table.defined())
         throw ModelError(options.init_model_path + " has no table of its writers' style vectors");
-      for (size_t i = 0; i < writers.size(); ++i)
-        init_rows[writers[i]] =
-            std::vector<float>(table->second.data.begin() + int64_t(i) * info.sizes.style,
-                               table->second.data.begin() + int64_t(i + 1) * info.sizes.style);
     }
     record["warm_start"] = {{"from", options.init_model_path},
                             {"its_training", init.header.value("training", nlohmann::json())}};
@@ -572,10 +577,10 @@ TrainResult train(const TrainOptions& options, const std::vector<Line>& train_li
     const int64_t s = net.info.sizes.style;
     torch::Tensor table = torch::randn({int64_t(writers.size()), s}) * 0.1;
     size_t kept = 0;
-    for (size_t i = 0; i < writers.size(); ++i) {
-      const auto row = init_rows.find(writers[i]);
-      if (row == init_rows.end()) continue;
-      table[int64_t(i)] = torch::tensor(row->second);
+    for (size_t i = 0; i < init_writers.size(); ++i) {
+      const auto at = std::lower_bound(writers.begin(), writers.end(), init_writers[i]);
+      if (at == writers.end() || *at != init_writers[i]) continue;
+      table[at - writers.begin()] = init_table[int64_t(i)];
       ++kept;
     }
     set_style_table(net, writers, table);
